@@ -1,0 +1,89 @@
+#pragma once
+// The block contract. A block is a pure function of (time, its declared states, its inputs, its
+// parameters): it declares its ports, states and zero crossings once, in its constructor, and
+// its Calc* methods are const. Everything that changes during a run lives in the declared state,
+// so adaptive solvers may evaluate a block at trial points and throw them away.
+
+#include <limits>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/context.h"
+#include "core/eigen_types.h"
+#include "core/port.h"
+
+namespace blocksim {
+
+class Block {
+ public:
+  virtual ~Block() = default;
+  Block(const Block&) = delete;
+  Block& operator=(const Block&) = delete;
+
+  // The registered type name ("Gain", "Nleso").
+  const std::string& type() const { return type_; }
+
+  int num_inputs() const { return static_cast<int>(inputs_.size()); }
+  int num_outputs() const { return static_cast<int>(outputs_.size()); }
+  const InputPort& input_port(int index) const { return inputs_.at(index); }
+  const OutputPort& output_port(int index) const { return outputs_.at(index); }
+  // The index of the named port, or -1.
+  int FindInput(std::string_view name) const;
+  int FindOutput(std::string_view name) const;
+
+  int continuous_state_size() const { return static_cast<int>(x0_.size()); }
+  const Eigen::VectorXd& continuous_initial_state() const { return x0_; }
+  const std::vector<std::string>& continuous_state_names() const { return x_names_; }
+
+  int discrete_state_size() const { return static_cast<int>(xd0_.size()); }
+  const Eigen::VectorXd& discrete_initial_state() const { return xd0_; }
+  const std::vector<std::string>& discrete_state_names() const { return xd_names_; }
+  const SampleTime& sample_time() const { return sample_time_; }
+
+  int num_zero_crossings() const { return num_zero_crossings_; }
+
+  // Writes output `port` at the context's point. Reads only the inputs the port declares as
+  // feedthrough (the engine orders evaluation by that declaration).
+  virtual void CalcOutput(int port, const Context& context, VectorRef output) const = 0;
+
+  // Writes the time derivative of the continuous state.
+  virtual void CalcDerivatives(const Context& context, VectorRef derivatives) const;
+
+  // Writes the discrete state that holds from this sample hit until the next.
+  virtual void CalcDiscreteUpdate(const Context& context, VectorRef next_state) const;
+
+  // Writes the zero-crossing functions; the engine locates sign changes inside a step.
+  virtual void CalcZeroCrossings(const Context& context, VectorRef functions) const;
+
+  // The first time strictly after `time` at which the block switches by itself (a step's switch
+  // time), so that a major step lands on it; infinity when there is none.
+  virtual double NextTimeEvent(double time) const;
+
+ protected:
+  explicit Block(std::string type) : type_(std::move(type)) {}
+
+  // Each returns the new port's index.
+  int DeclareInput(std::string name, int width = 1, std::string unit = "");
+  int DeclareOutput(std::string name, int width, std::string unit, Feedthrough feedthrough);
+
+  void DeclareContinuousState(Eigen::VectorXd initial, std::vector<std::string> names = {});
+  void DeclareDiscreteState(Eigen::VectorXd initial, SampleTime sample_time,
+                            std::vector<std::string> names = {});
+  void DeclareZeroCrossings(int count);
+
+ private:
+  std::string type_;
+  std::vector<InputPort> inputs_;
+  std::vector<OutputPort> outputs_;
+  Eigen::VectorXd x0_;
+  std::vector<std::string> x_names_;
+  Eigen::VectorXd xd0_;
+  std::vector<std::string> xd_names_;
+  SampleTime sample_time_;
+  int num_zero_crossings_ = 0;
+};
+
+inline constexpr double kNever = std::numeric_limits<double>::infinity();
+
+}  // namespace blocksim

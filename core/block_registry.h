@@ -1,0 +1,48 @@
+#pragma once
+// Block types by name: what the loader instantiates from `type="Gain"` and what `blocksim blocks`
+// lists. Each type carries its documentation and parameter specifications, and the registry
+// checks given parameters against them (unknown, missing, wrong kind) before a block is built.
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/block.h"
+#include "core/parameters.h"
+
+namespace blocksim {
+
+struct BlockType {
+  std::string name;      // "PmdcMotor"
+  std::string category;  // "sources", "math", "nonlinear", "discrete", "adrc", "plants", "sinks"
+  std::string summary;   // one line
+  std::string equations;  // the equations the block implements, as plain text
+  std::vector<ParameterSpec> parameters;
+  // Builds the block from parameters that the registry has checked and completed with defaults.
+  std::function<std::unique_ptr<Block>(const Parameters&)> make;
+};
+
+class BlockRegistry {
+ public:
+  void Add(BlockType type);
+
+  // nullptr when no type has that name.
+  const BlockType* Find(const std::string& name) const;
+  // Every type, sorted by category then name.
+  std::vector<const BlockType*> All() const;
+  // The registered name nearest to `name` by edit distance, for "did you mean" messages.
+  std::string ClosestName(const std::string& name) const;
+
+  // Checks `given` against the type's specification, fills in defaults and builds the block.
+  // Throws ParameterError naming the parameter, CompileError for an unknown type.
+  std::unique_ptr<Block> Make(const std::string& type, const Parameters& given) const;
+
+  // Only the checking and completion part of Make.
+  static Parameters Complete(const BlockType& type, const Parameters& given);
+
+ private:
+  std::vector<BlockType> types_;
+};
+
+}  // namespace blocksim

@@ -1,0 +1,64 @@
+#pragma once
+// Block parameters: their declared specification (name, kind, default, unit, help) and the values
+// a block is constructed from. Values arrive already evaluated (expressions are the loader's
+// business), so a block only reads numbers, vectors and text.
+
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "core/errors.h"
+
+namespace blocksim {
+
+enum class ParameterKind { kNumber, kInteger, kVector, kText };
+
+const char* ToString(ParameterKind kind);
+
+using ParameterValue = std::variant<double, std::vector<double>, std::string>;
+
+// One documented parameter of a block type. A parameter without a default is required.
+struct ParameterSpec {
+  std::string name;
+  ParameterKind kind = ParameterKind::kNumber;
+  std::optional<ParameterValue> default_value;
+  std::string unit;
+  std::string help;
+};
+
+// Shorthands that keep block descriptions one line per parameter.
+ParameterSpec Number(std::string name, std::optional<double> default_value, std::string unit,
+                     std::string help);
+ParameterSpec Integer(std::string name, std::optional<int> default_value, std::string help);
+ParameterSpec Vector(std::string name, std::optional<std::vector<double>> default_value,
+                     std::string unit, std::string help);
+ParameterSpec Text(std::string name, std::optional<std::string> default_value, std::string help);
+
+// Named parameter values. Accessors throw ParameterError naming the parameter when it is
+// missing or of the wrong kind; a number is accepted where a vector is asked for (width 1).
+class Parameters {
+ public:
+  Parameters() = default;
+  Parameters(std::initializer_list<std::pair<const std::string, ParameterValue>> values);
+
+  void Set(const std::string& name, ParameterValue value);
+  bool Has(const std::string& name) const;
+  const std::vector<std::pair<std::string, ParameterValue>>& entries() const { return values_; }
+
+  double GetNumber(const std::string& name) const;
+  int GetInteger(const std::string& name) const;
+  std::vector<double> GetVector(const std::string& name) const;
+  const std::string& GetText(const std::string& name) const;
+
+ private:
+  const ParameterValue& Get(const std::string& name) const;
+
+  // Insertion order is kept so listings and error messages follow the author's order.
+  std::vector<std::pair<std::string, ParameterValue>> values_;
+};
+
+// Formats a value for listings and messages: "0.5", "[3 105 1225]", "\"+-\"".
+std::string ToString(const ParameterValue& value);
+
+}  // namespace blocksim

@@ -1,0 +1,1 @@
+// engine implementation in progress
