@@ -13,5 +13,9 @@ blocksim_library(NAME core
     signal_log.cc
     simulator.cc
     simulator_config.cc
+    simulator_rosenbrock4.cc
     simulator_steppers.cc
   DEPS Eigen3::Eigen Boost::headers)
+# Boost 1.74's uBLAS, which rosenbrock4 needs, does not compile as C++20.
+set_source_files_properties(simulator_rosenbrock4.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
+add_subdirectory(loader)

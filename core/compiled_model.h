@@ -56,7 +56,7 @@ class CompiledModel {
   std::string DescribeZeroCrossing(int index) const;
 
   // --- Evaluation, used by the simulator; none of these allocates. ---
-  EvaluationBuffers& buffers() { return buffers_; }
+  EvaluationBuffers& buffers() { return *buffers_; }
   const std::vector<double>& signals() const { return signals_; }
   std::vector<double>& discrete_state() { return discrete_; }
   std::vector<double>& modes() { return modes_; }
@@ -83,10 +83,14 @@ class CompiledModel {
   struct OutputStep {
     int leaf;
     int port;
+    int width;
   };
 
   CompiledModel() = default;
   friend class ModelCompiler;
+  // Points every block's context at the buffers; done once the leaves stop moving.
+  void BindContexts();
+  SignalSlot SlotOf(int leaf, int port) const;
 
   std::string name_;
   std::vector<Leaf> leaves_;
@@ -105,7 +109,8 @@ class CompiledModel {
   int num_modes_ = 0;
   // Subsystem outports ("ctrl.u") and the leaf output that drives each.
   std::vector<std::pair<std::string, SignalSlot>> aliases_;
-  EvaluationBuffers buffers_;
+  // On the heap so that the contexts' pointers to it survive moves of the model.
+  std::unique_ptr<EvaluationBuffers> buffers_ = std::make_unique<EvaluationBuffers>();
 };
 
 }  // namespace blocksim

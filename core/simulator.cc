@@ -1,1 +1,268 @@
-// engine implementation in progress
+#include "core/simulator.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "core/errors.h"
+#include "core/numbers.h"
+#include "core/sgn.h"
+#include "core/simulator_stepper.h"
+
+namespace blocksim {
+namespace {
+
+void CheckConfig(const SimulatorConfig& config) {
+  auto fail = [](const std::string& message) { throw Error({}, "simulation: " + message); };
+  if (!std::isfinite(config.start) || !std::isfinite(config.stop) || config.stop <= config.start) {
+    fail("stop (" + FormatNumber(config.stop) + ") must be finite and after start (" +
+         FormatNumber(config.start) + ")");
+  }
+  if (!(config.step > 0)) fail("step must be positive, got " + FormatNumber(config.step));
+  if (!(config.rtol > 0) || !(config.atol > 0)) fail("rtol and atol must be positive");
+  if (config.max_step < 0) fail("max-step must not be negative");
+  if (config.output_step < 0) fail("output-step must not be negative");
+  if (!(config.event_tolerance > 0)) fail("event-tolerance must be positive");
+}
+
+}  // namespace
+
+Simulator::Simulator(CompiledModel& model, SimulatorConfig config, std::vector<LogRequest> logs)
+    : model_(model), config_(std::move(config)), log_({}) {
+  CheckConfig(config_);
+  // An adaptive step must not outgrow the run: with modes held, a zero-crossing function whose
+  // input is smooth can go out and back within one long step unseen.
+  if (config_.max_step == 0) config_.max_step = (config_.stop - config_.start) / 50;
+  std::vector<std::string> names;
+  for (const LogRequest& request : logs) {
+    const SignalSlot slot = model_.FindSignal(request.port);
+    const std::string name = request.name.empty() ? request.port : request.name;
+    if (request.element >= slot.width) {
+      throw CompileError({}, "log of '" + request.port + "': element " +
+                                 std::to_string(request.element) + " is outside its width " +
+                                 std::to_string(slot.width));
+    }
+    if (request.element >= 0 || slot.width == 1) {
+      log_offsets_.push_back(slot.offset + std::max(request.element, 0));
+      names.push_back(name);
+    } else {
+      for (int k = 0; k < slot.width; ++k) {
+        log_offsets_.push_back(slot.offset + k);
+        names.push_back(name + "[" + std::to_string(k) + "]");
+      }
+    }
+  }
+  log_ = SignalLog(std::move(names));
+  log_row_.resize(log_offsets_.size());
+  const double span = config_.stop - config_.start;
+  const double rows = config_.output_step > 0 ? span / config_.output_step
+                                              : (IsFixedStep(config_.solver) ? span / config_.step
+                                                                             : 1024.0);
+  log_.Reserve(static_cast<size_t>(std::min(rows, 1e8)) + 16);
+
+  stepper_ = MakeStepper(config_, ModelSystem{&model_, &stats_.derivative_evaluations});
+  time_ = config_.start;
+  state_ = model_.continuous_initial_state();
+  scratch_ = state_;
+  model_.discrete_state() = model_.discrete_initial_state();
+  std::fill(model_.modes().begin(), model_.modes().end(), 0.0);
+  crossing_functions_.assign(model_.num_zero_crossings(), 0.0);
+  sliding_.assign(model_.num_zero_crossings(), 0);
+  SettleAt(time_);
+  CheckFinite();
+  Record(time_);
+  next_output_ = 1;
+  stepper_->Reset(time_, state_);
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::SetProgressCallback(std::function<void(double)> callback) {
+  progress_ = std::move(callback);
+}
+
+void Simulator::Evaluate(double time, const std::vector<double>& state) {
+  EvaluationBuffers& buffers = model_.buffers();
+  buffers.time = time;
+  buffers.continuous = state.data();
+  model_.EvaluateOutputs();
+}
+
+// Step 4 of the loop: at a major step's time, outputs with the held discrete states and modes,
+// then the discrete updates of blocks with a sample hit, then new modes from the zero-crossing
+// functions, each followed by outputs again if it changed anything. Returns whether the
+// right-hand side changed (the stepper must then restart).
+bool Simulator::SettleAt(double time) {
+  Evaluate(time, state_);
+  bool changed = model_.UpdateDiscreteStates();
+  if (changed) model_.EvaluateOutputs();
+  if (model_.num_zero_crossings() > 0) {
+    model_.EvaluateZeroCrossings(crossing_functions_.data());
+    bool modes_changed = false;
+    std::vector<double>& modes = model_.modes();
+    for (size_t i = 0; i < modes.size(); ++i) {
+      // A function that re-crossed at once after its last switch is sliding along its surface:
+      // neither side holds, so for one step it takes the middle value (sgn 0).
+      const double mode = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
+      sliding_[i] = 0;
+      if (mode != modes[i]) {
+        modes[i] = mode;
+        modes_changed = true;
+      }
+    }
+    if (modes_changed) model_.EvaluateOutputs();
+    changed = changed || modes_changed;
+  }
+  return changed;
+}
+
+// With the functions evaluated at a point of the current step: has any of them reached the side
+// opposite its held mode?
+bool Simulator::AnyCrossed() const {
+  const std::vector<double>& modes = model_.modes();
+  for (size_t i = 0; i < modes.size(); ++i) {
+    if (modes[i] != 0 && Sgn(crossing_functions_[i]) == -modes[i]) return true;
+  }
+  return false;
+}
+
+// Bisection on the step's interpolant for the earliest time at which a function has crossed;
+// returns the right end of a bracket no wider than event_tolerance.
+double Simulator::LocateCrossing(double from, double to) {
+  double before = from, after = to;
+  while (after - before > config_.event_tolerance) {
+    const double middle = 0.5 * (before + after);
+    if (middle <= before || middle >= after) break;  // the bracket is down to adjacent doubles
+    stepper_->StateAt(middle, scratch_);
+    Evaluate(middle, scratch_);
+    model_.EvaluateZeroCrossings(crossing_functions_.data());
+    (AnyCrossed() ? after : before) = middle;
+  }
+  stepper_->StateAt(after, state_);
+  Evaluate(after, state_);
+  model_.EvaluateZeroCrossings(crossing_functions_.data());
+  if (after - from <= 2 * config_.event_tolerance) {
+    const std::vector<double>& modes = model_.modes();
+    for (size_t i = 0; i < modes.size(); ++i) {
+      if (modes[i] != 0 && Sgn(crossing_functions_[i]) == -modes[i]) sliding_[i] = 1;
+    }
+  }
+  return after;
+}
+
+// Output-grid points strictly inside the step that ends at `time`, from the interpolant.
+void Simulator::RecordGridPointsBefore(double time) {
+  if (config_.output_step <= 0) return;
+  for (;;) {
+    const double grid = config_.start + next_output_ * config_.output_step;
+    if (grid >= time - config_.event_tolerance) return;
+    stepper_->StateAt(grid, scratch_);
+    Evaluate(grid, scratch_);
+    Record(grid);
+    ++next_output_;
+  }
+}
+
+void Simulator::Record(double time) {
+  const std::vector<double>& signals = model_.signals();
+  for (size_t k = 0; k < log_offsets_.size(); ++k) log_row_[k] = signals[log_offsets_[k]];
+  log_.Append(time, log_row_.data());
+}
+
+void Simulator::CheckFinite() const {
+  for (size_t i = 0; i < state_.size(); ++i) {
+    if (!std::isfinite(state_[i])) {
+      throw SimulationError(model_.DescribeContinuousState(static_cast<int>(i)) + " is " +
+                                FormatNumber(state_[i]) + " at t = " + FormatNumber(time_),
+                            time_);
+    }
+  }
+  const std::vector<double>& signals = model_.signals();
+  for (size_t i = 0; i < signals.size(); ++i) {
+    if (!std::isfinite(signals[i])) {
+      throw SimulationError(model_.DescribeSignal(static_cast<int>(i)) + " is " +
+                                FormatNumber(signals[i]) + " at t = " + FormatNumber(time_),
+                            time_);
+    }
+  }
+}
+
+void Simulator::ReportUnderflow(double time, double step) {
+  // Name the state whose derivative is largest relative to its tolerance: the one the error
+  // control cannot follow.
+  Evaluate(time, state_);
+  scratch_.assign(state_.size(), 0.0);
+  model_.EvaluateDerivatives(scratch_.data());
+  int fastest = -1;
+  double largest = -1;
+  for (size_t i = 0; i < state_.size(); ++i) {
+    const double scaled = std::abs(scratch_[i]) / (config_.atol + config_.rtol * std::abs(state_[i]));
+    if (std::isnan(scaled) || scaled > largest) {
+      largest = std::isnan(scaled) ? kNever : scaled;
+      fastest = static_cast<int>(i);
+    }
+  }
+  std::string message = "step size underflow (" + FormatNumber(step) + " s) at t = " +
+                        FormatNumber(time) + " with solver " + config_.solver;
+  if (fastest >= 0) {
+    message += "; fastest-changing: " + model_.DescribeContinuousState(fastest);
+  }
+  throw SimulationError(message, time);
+}
+
+RunStats Simulator::Run() {
+  if (ran_) throw Error({}, "a Simulator runs once; make a new one for another run");
+  ran_ = true;
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double progress_interval = (config_.stop - config_.start) / 100;
+  double next_progress = config_.start + progress_interval;
+  const double end_tolerance = 1e-12 * std::max(1.0, std::abs(config_.stop));
+  while (time_ < config_.stop - end_tolerance) {
+    double limit = std::min(config_.stop, model_.NextScheduledTime(time_));
+    if (config_.stop - limit <= end_tolerance) limit = config_.stop;
+    const double from = time_;
+    double to;
+    try {
+      to = stepper_->Step(limit);
+    } catch (const StepSizeUnderflow& underflow) {
+      ReportUnderflow(underflow.time, underflow.step);
+    }
+    bool restart = false;
+    if (model_.num_zero_crossings() > 0) {
+      Evaluate(to, stepper_->state());
+      model_.EvaluateZeroCrossings(crossing_functions_.data());
+      if (AnyCrossed()) {
+        to = LocateCrossing(from, to);
+        ++stats_.events;
+        restart = true;
+      }
+    }
+    RecordGridPointsBefore(to);
+    if (!restart) state_ = stepper_->state();
+    time_ = to;
+    restart = SettleAt(time_) || restart;
+    CheckFinite();
+    if (restart) stepper_->Reset(time_, state_);
+    ++stats_.steps;
+    const double grid = config_.start + next_output_ * config_.output_step;
+    if (config_.output_step <= 0) {
+      Record(time_);
+    } else if (std::abs(grid - time_) <= config_.event_tolerance) {
+      Record(time_);
+      ++next_output_;
+    }
+    if (progress_ && time_ >= next_progress) {
+      progress_(time_);
+      next_progress = time_ + progress_interval;
+    }
+  }
+  stats_.rejected_steps = stepper_->rejected_steps();
+  stats_.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return stats_;
+}
+
+double Simulator::SignalValue(const SignalSlot& slot, int element) const {
+  return model_.signals().at(slot.offset + element);
+}
+
+}  // namespace blocksim

@@ -9,6 +9,7 @@
 //   4. at the new t: outputs, discrete updates of blocks with a hit, new modes, outputs again,
 //      check every state and signal is finite, log the major step.
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -29,28 +30,37 @@ struct RunStats {
 
 class Simulator {
  public:
-  // Throws Error for an unknown solver or bad settings, CompileError for an unknown log port.
+  class Stepper;  // the solver behind the name; simulator_stepper.h
+
+  // Sets up the run at config.start: initial outputs, discrete updates and modes, the first log
+  // row. Throws Error for an unknown solver or bad settings, CompileError for an unknown log port.
   Simulator(CompiledModel& model, SimulatorConfig config, std::vector<LogRequest> logs);
   ~Simulator();
 
-  // Runs from config.start to config.stop exactly. Throws SimulationError (naming the block, the
-  // state or port, and the time) on a non-finite value or a step-size underflow; the log keeps
-  // what was recorded up to then.
+  // Called with the simulated time about every 1 % of the run, for progress displays.
+  void SetProgressCallback(std::function<void(double time)> callback);
+
+  // Runs to config.stop exactly; call once. Throws SimulationError (naming the block, the state
+  // or port, and the time) on a non-finite value or a step-size underflow; the log keeps what
+  // was recorded up to then.
   RunStats Run();
 
   const SignalLog& log() const { return log_; }
   const SimulatorConfig& config() const { return config_; }
   double time() const { return time_; }
+  const RunStats& stats() const { return stats_; }
   // The current value of a signal element, e.g. a performance index's final value after Run().
   double SignalValue(const SignalSlot& slot, int element = 0) const;
 
-  class Stepper;  // the solver behind the name; simulator_steppers.cc
-
  private:
-  void Initialize();
-  void SettleAt(double time);  // step 4 above
-  void Record();
+  void Evaluate(double time, const std::vector<double>& state);
+  bool SettleAt(double time);
+  bool AnyCrossed() const;
+  double LocateCrossing(double from, double to);
+  void RecordGridPointsBefore(double time);
+  void Record(double time);
   void CheckFinite() const;
+  [[noreturn]] void ReportUnderflow(double time, double step);
 
   CompiledModel& model_;
   SimulatorConfig config_;
@@ -59,8 +69,14 @@ class Simulator {
   SignalLog log_;
   std::unique_ptr<Stepper> stepper_;
   std::vector<double> state_;
+  std::vector<double> scratch_;
+  std::vector<double> crossing_functions_;
+  std::vector<char> sliding_;
   double time_ = 0;
+  long next_output_ = 0;  // index of the next output-grid point
+  std::function<void(double)> progress_;
   RunStats stats_;
+  bool ran_ = false;
 };
 
 }  // namespace blocksim

@@ -15,7 +15,7 @@ struct SimulatorConfig {
   double step = 1e-4;      // fixed solvers: the step; adaptive solvers: the first trial step
   double rtol = 1e-6;      // adaptive solvers
   double atol = 1e-8;      // adaptive solvers
-  double max_step = 0;     // adaptive solvers; 0 means no limit
+  double max_step = 0;     // adaptive solvers; 0: (stop - start) / 50, as Simulink's 'auto'
   double output_step = 0;  // log on this grid; 0 logs every major step
   double event_tolerance = 1e-10;  // zero crossings are located to this width in time [s]
 };

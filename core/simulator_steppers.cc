@@ -1,1 +1,186 @@
-// engine implementation in progress
+// The Boost.Odeint steppers behind the solver names. Three shapes cover them:
+//  - fixed (euler, rk4): steps on the grid start + k * step, cut short at a limit;
+//  - dense output (dopri5, rosenbrock4): adaptive, with an interpolant over each step;
+//  - controlled (cash_karp54): adaptive without an interpolant; states inside a step come from a
+//    fresh sub-step of the same method.
+// rosenbrock4 lives in simulator_rosenbrock4.cc.
+
+#include <boost/numeric/odeint.hpp>
+#include <cmath>
+#include <limits>
+
+#include "core/errors.h"
+#include "core/simulator_stepper.h"
+
+namespace blocksim {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+using State = std::vector<double>;
+
+template <class OdeintStepper>
+class FixedStepper final : public Simulator::Stepper {
+ public:
+  FixedStepper(ModelSystem system, double start, double step)
+      : system_(system), start_(start), step_(step) {}
+
+  void Reset(double time, const State& state) override {
+    t1_ = time;
+    x1_ = state;
+    x0_ = state;
+    stepper_.adjust_size(state);
+  }
+
+  double Step(double limit) override {
+    t0_ = t1_;
+    x0_ = x1_;
+    // The next grid point; a sliver left by an event just before a grid point joins the step.
+    const double k = std::floor((t0_ - start_) / step_ + 1e-6);
+    const double end = std::min(start_ + (k + 1) * step_, limit);
+    stepper_.do_step(system_, x0_, t0_, x1_, end - t0_);
+    t1_ = end;
+    return t1_;
+  }
+
+  const State& state() const override { return x1_; }
+
+  void StateAt(double time, State& state) override {
+    stepper_.do_step(system_, x0_, t0_, state, time - t0_);
+  }
+
+ private:
+  ModelSystem system_;
+  OdeintStepper stepper_;
+  double start_;
+  double step_;
+  double t0_ = 0, t1_ = 0;
+  State x0_, x1_;
+};
+
+class Dopri5Stepper final : public Simulator::Stepper {
+ public:
+  Dopri5Stepper(ModelSystem system, const SimulatorConfig& config)
+      : system_(system),
+        dense_(odeint::make_dense_output(config.atol, config.rtol, config.max_step,
+                                         odeint::runge_kutta_dopri5<State>())),
+        next_step_(config.step) {}
+
+  void Reset(double time, const State& state) override {
+    scratch_ = state;
+    dense_.initialize(state, time, next_step_);
+    if (!warmed_up_) {
+      // odeint sizes the error-control temporaries on the first step; take one here and start
+      // again, so that no step of the run itself allocates.
+      warmed_up_ = true;
+      try {
+        dense_.do_step(system_);
+      } catch (const odeint::step_adjustment_error&) {
+        // The run's own first step reports it.
+      }
+      dense_.initialize(state, time, next_step_);
+    }
+  }
+
+  double Step(double limit) override {
+    const double time = dense_.current_time();
+    double step = dense_.current_time_step();
+    if (time + step > limit) {
+      // Land on the limit; remember the natural step for after it.
+      next_step_ = step;
+      scratch_ = dense_.current_state();
+      dense_.initialize(scratch_, time, limit - time);
+      step = limit - time;
+    } else {
+      next_step_ = step;
+    }
+    try {
+      const auto [from, to] = dense_.do_step(system_);
+      if (to - from < MinimumStep(from) && to < limit) throw StepSizeUnderflow{from, to - from};
+      return to;
+    } catch (const odeint::step_adjustment_error&) {
+      throw StepSizeUnderflow{time, step};
+    }
+  }
+
+  const State& state() const override { return dense_.current_state(); }
+  void StateAt(double time, State& state) override { dense_.calc_state(time, state); }
+
+ private:
+  ModelSystem system_;
+  odeint::result_of::make_dense_output<odeint::runge_kutta_dopri5<State>>::type dense_;
+  double next_step_;
+  State scratch_;  // initialize() must not read the state it overwrites
+  bool warmed_up_ = false;
+};
+
+class CashKarpStepper final : public Simulator::Stepper {
+ public:
+  CashKarpStepper(ModelSystem system, const SimulatorConfig& config)
+      : system_(system),
+        controlled_(odeint::make_controlled(config.atol, config.rtol, config.max_step,
+                                            odeint::runge_kutta_cash_karp54<State>())),
+        next_step_(config.step) {}
+
+  void Reset(double time, const State& state) override {
+    t1_ = time;
+    x1_ = state;
+    x0_ = state;
+    plain_.adjust_size(state);
+  }
+
+  double Step(double limit) override {
+    t0_ = t1_;
+    x0_ = x1_;
+    const bool capped = t0_ + next_step_ > limit;
+    double step = capped ? limit - t0_ : next_step_;
+    double time = t0_;
+    while (controlled_.try_step(system_, x1_, time, step) == odeint::fail) {
+      ++rejected_steps_;
+      if (step < MinimumStep(time)) throw StepSizeUnderflow{time, step};
+    }
+    // A step shortened to land on the limit says nothing about the natural step size.
+    next_step_ = capped ? std::max(next_step_, step) : step;
+    t1_ = time;
+    return t1_;
+  }
+
+  const State& state() const override { return x1_; }
+
+  void StateAt(double time, State& state) override {
+    plain_.do_step(system_, x0_, t0_, state, time - t0_);
+  }
+
+ private:
+  ModelSystem system_;
+  odeint::result_of::make_controlled<odeint::runge_kutta_cash_karp54<State>>::type controlled_;
+  odeint::runge_kutta_cash_karp54<State> plain_;
+  double next_step_;
+  double t0_ = 0, t1_ = 0;
+  State x0_, x1_;
+};
+
+}  // namespace
+
+double MinimumStep(double time) {
+  return 1e3 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(time));
+}
+
+std::unique_ptr<Simulator::Stepper> MakeStepper(const SimulatorConfig& config,
+                                                ModelSystem system) {
+  if (config.solver == "euler") {
+    return std::make_unique<FixedStepper<odeint::euler<State>>>(system, config.start,
+                                                                config.step);
+  }
+  if (config.solver == "rk4") {
+    return std::make_unique<FixedStepper<odeint::runge_kutta4<State>>>(system, config.start,
+                                                                       config.step);
+  }
+  if (config.solver == "dopri5") return std::make_unique<Dopri5Stepper>(system, config);
+  if (config.solver == "cash_karp54") return std::make_unique<CashKarpStepper>(system, config);
+  if (config.solver == "rosenbrock4") return MakeRosenbrock4Stepper(config, system);
+  std::string names;
+  for (const std::string& name : SolverNames()) names += (names.empty() ? "" : ", ") + name;
+  throw Error({}, "unknown solver '" + config.solver + "' (solvers: " + names + ")");
+}
+
+}  // namespace blocksim

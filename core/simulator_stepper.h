@@ -1,0 +1,72 @@
+#pragma once
+// The solver behind a name: one Boost.Odeint stepper wrapped so the simulator can take a step up
+// to a limit, ask for the state anywhere inside the last step (for event location and the
+// output grid), and restart after a discontinuity. Internal to the simulator.
+
+#include <memory>
+#include <vector>
+
+#include "core/compiled_model.h"
+#include "core/simulator.h"
+
+namespace blocksim {
+
+// Thrown by a stepper that cannot meet the tolerance with a representable step; the simulator
+// turns it into a SimulationError naming the state that changes fastest.
+struct StepSizeUnderflow {
+  double time;
+  double step;
+};
+
+class Simulator::Stepper {
+ public:
+  virtual ~Stepper() = default;
+
+  // Starts afresh at (time, state): after an event, a discrete update or a mode change, when
+  // the right-hand side has changed and no earlier stage or error estimate may be reused.
+  virtual void Reset(double time, const std::vector<double>& state) = 0;
+  // Takes one step from the end of the previous one, ending at or before `limit`; returns the
+  // step's end time. Throws StepSizeUnderflow.
+  virtual double Step(double limit) = 0;
+  // The state at the end of the last step.
+  virtual const std::vector<double>& state() const = 0;
+  // The state at `time` inside the last step, from the stepper's interpolant (dense output) or
+  // a fresh sub-step from the step's start (fixed and controlled steppers).
+  virtual void StateAt(double time, std::vector<double>& state) = 0;
+
+  long rejected_steps() const { return rejected_steps_; }
+
+ protected:
+  long rejected_steps_ = 0;
+};
+
+// The right-hand side x' = f(t, x) of a whole compiled model.
+struct ModelSystem {
+  CompiledModel* model;
+  long* evaluations;
+
+  void Evaluate(const double* x, double* dxdt, double t) const {
+    EvaluationBuffers& buffers = model->buffers();
+    buffers.time = t;
+    buffers.continuous = x;
+    model->EvaluateOutputs();
+    model->EvaluateDerivatives(dxdt);
+    ++*evaluations;
+  }
+  void operator()(const std::vector<double>& x, std::vector<double>& dxdt, double t) const {
+    Evaluate(x.data(), dxdt.data(), t);
+  }
+};
+
+// Below this a step no longer moves time meaningfully.
+double MinimumStep(double time);
+
+// The stiff solver, built in its own translation unit (see simulator_rosenbrock4.cc).
+std::unique_ptr<Simulator::Stepper> MakeRosenbrock4Stepper(const SimulatorConfig& config,
+                                                           ModelSystem system);
+
+// Throws Error naming the solver if `config` asks for one blocksim does not have.
+std::unique_ptr<Simulator::Stepper> MakeStepper(const SimulatorConfig& config,
+                                                ModelSystem system);
+
+}  // namespace blocksim

@@ -1,0 +1,86 @@
+// The CSV: a header of names, every value back to the same double, and no partial file.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/errors.h"
+#include "core/numbers.h"
+#include "core/signal_log.h"
+
+namespace blocksim {
+namespace {
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(SignalLog, CsvHasHeaderAndRoundTripsEveryDouble) {
+  const std::string path = ::testing::TempDir() + "/log.csv";
+  SignalLog log({"omega", "u"});
+  const double first[] = {0.1 + 0.2, -1e-300};
+  const double second[] = {M_PI, 12.0};
+  log.Append(0.0, first);
+  log.Append(1.0 / 3.0, second);
+  log.WriteCsv(path);
+  std::istringstream text(ReadFile(path));
+  std::string line;
+  std::getline(text, line);
+  EXPECT_EQ(line, "time,omega,u");
+  std::vector<double> values;
+  while (std::getline(text, line)) {
+    std::stringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) values.push_back(*ParseNumber(cell));
+  }
+  const std::vector<double> expected = {0.0, 0.1 + 0.2, -1e-300, 1.0 / 3.0, M_PI, 12.0};
+  EXPECT_EQ(values, expected);  // exact: shortest round-trip formatting
+}
+
+TEST(AtomicFile, AFailedWriteLeavesNoFileBehind) {
+  const std::string path = ::testing::TempDir() + "/partial.csv";
+  std::filesystem::remove(path);
+  EXPECT_THROW(WriteFileAtomically(path,
+                                   [](std::ostream& out) {
+                                     out << "half a result";
+                                     throw std::runtime_error("interrupted");
+                                   }),
+               std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(path));
+  for (const auto& entry : std::filesystem::directory_iterator(::testing::TempDir())) {
+    EXPECT_EQ(entry.path().string().find("partial.csv.tmp"), std::string::npos);
+  }
+}
+
+TEST(AtomicFile, AnExistingResultIsReplacedWhole) {
+  const std::string path = ::testing::TempDir() + "/replaced.txt";
+  WriteFileAtomically(path, [](std::ostream& out) { out << "old"; });
+  EXPECT_THROW(WriteFileAtomically(path,
+                                   [](std::ostream& out) {
+                                     out << "new but unfinished";
+                                     throw std::runtime_error("interrupted");
+                                   }),
+               std::runtime_error);
+  EXPECT_EQ(ReadFile(path), "old");
+  WriteFileAtomically(path, [](std::ostream& out) { out << "new"; });
+  EXPECT_EQ(ReadFile(path), "new");
+}
+
+TEST(AtomicFile, AnUnwritableDirectoryIsAnErrorNamingThePath) {
+  try {
+    WriteFileAtomically("/nonexistent-dir/x.csv", [](std::ostream& out) { out << 1; });
+    FAIL() << "expected an error";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("/nonexistent-dir/x.csv"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace blocksim
