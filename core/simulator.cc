@@ -101,9 +101,8 @@ bool Simulator::SettleAt(double time) {
     std::vector<double>& modes = model_.modes();
     for (size_t i = 0; i < modes.size(); ++i) {
       // A function that re-crossed at once after its last switch is sliding along its surface:
-      // neither side holds, so for one step it takes the middle value (sgn 0).
+      // neither side holds, so it takes the middle value (sgn 0) until a step ends uncut.
       const double mode = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
-      sliding_[i] = 0;
       if (mode != modes[i]) {
         modes[i] = mode;
         modes_changed = true;
@@ -237,7 +236,10 @@ RunStats Simulator::Run() {
       }
     }
     RecordGridPointsBefore(to);
-    if (!restart) state_ = stepper_->state();
+    if (!restart) {
+      state_ = stepper_->state();
+      std::fill(sliding_.begin(), sliding_.end(), 0);
+    }
     time_ = to;
     restart = SettleAt(time_) || restart;
     CheckFinite();

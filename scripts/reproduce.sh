@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Runs the paper's experiments: every diagram in diagrams/paper/, writing out/ with the signals,
+# the metrics, the figures and out/report.md (the paper's numbers beside ours).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+./build/apps/blocksim run diagrams/paper/*.xml -o out
+./build/apps/blocksim report diagrams/paper/paper_values.json -o out
+echo "Figures, signals, metrics and the report are in out/ (see out/report.md)."
