@@ -1,0 +1,69 @@
+// Rendering speed: a 1600 x 1200 figure with four axes of two 1e5-point series each, the size a
+// paper figure of long simulation logs has. Layout (decimation included) is also timed alone.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "renderer/font.h"
+#include "renderer/layout.h"
+#include "renderer/render.h"
+
+namespace {
+
+using namespace blocksim::renderer;
+
+Figure FourAxesFigure(int points) {
+  Figure figure{.width = 1600, .height = 1200, .rows = 2, .cols = 2, .title = "Benchmark"};
+  std::uint64_t state = 1;
+  for (int a = 0; a < 4; ++a) {
+    Axes& axes = figure.axes.emplace_back();
+    axes.row = a / 2;
+    axes.col = a % 2;
+    axes.title = "Axes " + std::to_string(a);
+    axes.x_label = "time (s)";
+    axes.y_label = "signal";
+    for (int s = 0; s < 2; ++s) {
+      Series series{.label = "series " + std::to_string(s)};
+      for (int i = 0; i < points; ++i) {
+        state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+        const double t = 10.0 * i / points;
+        series.x.push_back(t);
+        series.y.push_back(std::sin(t * (s + 1)) +
+                           0.05 * static_cast<double>(state >> 40) / (1 << 24));
+      }
+      axes.series.push_back(std::move(series));
+    }
+  }
+  figure.axes[1].insets.push_back({.x0 = 4, .x1 = 5, .y0 = -1.2, .y1 = 1.2});
+  return figure;
+}
+
+void BM_LayoutFigure(benchmark::State& state) {
+  const Figure figure = FourAxesFigure(100000);
+  const Font font(DefaultFontPath());
+  for (auto _ : state) benchmark::DoNotOptimize(LayoutFigure(figure, font));
+}
+BENCHMARK(BM_LayoutFigure)->Unit(benchmark::kMillisecond);
+
+void BM_RenderImage(benchmark::State& state) {
+  const Figure figure = FourAxesFigure(100000);
+  for (auto _ : state) benchmark::DoNotOptimize(RenderImage(figure));
+}
+BENCHMARK(BM_RenderImage)->Unit(benchmark::kMillisecond);
+
+void BM_RenderPng(benchmark::State& state) {
+  const Figure figure = FourAxesFigure(100000);
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "blocksim_bench_render.png").string();
+  for (auto _ : state) RenderPng(figure, path);
+  std::filesystem::remove(path);
+}
+BENCHMARK(BM_RenderPng)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,222 @@
+#include "renderer/gl_canvas.h"
+
+#include <GL/osmesa.h>
+// GL/osmesa.h includes GL/gl.h.
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "core/errors.h"
+#include "renderer/stroke.h"
+
+namespace blocksim::renderer {
+namespace {
+
+// A triangle vertex as GL reads it: the coverage goes into the alpha of the colour.
+struct GlVertex {
+  float x;
+  float y;
+  std::uint8_t rgba[4];
+};
+
+std::vector<CoverageVertex> PathTriangles(const std::vector<Polyline>& lines,
+                                          const LineStyle& style) {
+  std::vector<CoverageVertex> triangles;
+  const std::vector<double> pattern = DashPattern(style.dash, style.width);
+  for (const Polyline& line : lines) {
+    if (pattern.empty()) {
+      AppendStroke(line, style.width, &triangles);
+      continue;
+    }
+    for (const Polyline& dash : DashPolyline(line, pattern, style.width)) {
+      AppendStroke(dash, style.width, &triangles);
+    }
+  }
+  return triangles;
+}
+
+// Rotates a top-down coverage bitmap a quarter turn counter-clockwise.
+std::vector<std::uint8_t> RotateCounterClockwise(const TextBitmap& bitmap) {
+  std::vector<std::uint8_t> rotated(bitmap.coverage.size());
+  for (int r = 0; r < bitmap.height; ++r) {
+    for (int c = 0; c < bitmap.width; ++c) {
+      rotated[(bitmap.width - 1 - c) * bitmap.height + r] = bitmap.coverage[r * bitmap.width + c];
+    }
+  }
+  return rotated;
+}
+
+}  // namespace
+
+GlCanvas::GlCanvas(int width, int height, const Font& font, const Color& background)
+    : width_(width), height_(height), font_(font) {
+  context_ = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  if (context_ == nullptr) throw Error({}, "renderer: OSMesa cannot create a GL context");
+  buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
+  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    OSMesaDestroyContext(context_);
+    throw Error({}, "renderer: OSMesa cannot draw a " + std::to_string(width) + "x" +
+                        std::to_string(height) + " image");
+  }
+  glViewport(0, 0, width, height);
+  glMatrixMode(GL_PROJECTION);
+  glLoadIdentity();
+  glOrtho(0, width, height, 0, -1, 1);  // pixel coordinates, y down
+  glMatrixMode(GL_MODELVIEW);
+  glLoadIdentity();
+  glDisable(GL_DEPTH_TEST);
+  glDisable(GL_DITHER);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  // The alpha channel is kept at zero: DrawPath uses it as scratch space for coverage.
+  glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 0);
+  glClear(GL_COLOR_BUFFER_BIT);
+  glEnable(GL_BLEND);
+  glGenTextures(1, &texture_);
+  glBindTexture(GL_TEXTURE_2D, texture_);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+}
+
+GlCanvas::~GlCanvas() {
+  glDeleteTextures(1, &texture_);
+  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  OSMesaDestroyContext(context_);
+}
+
+void GlCanvas::SetClip(const std::optional<Rect>& rect) {
+  if (!rect) {
+    glDisable(GL_SCISSOR_TEST);
+    return;
+  }
+  const int left = static_cast<int>(std::floor(rect->left));
+  const int right = static_cast<int>(std::ceil(rect->right));
+  const int top = static_cast<int>(std::floor(rect->top));
+  const int bottom = static_cast<int>(std::ceil(rect->bottom));
+  glEnable(GL_SCISSOR_TEST);
+  // Scissor boxes are in GL window coordinates, whose rows count from the bottom.
+  glScissor(left, height_ - bottom, std::max(0, right - left), std::max(0, bottom - top));
+}
+
+void GlCanvas::FillQuad(const Rect& rect) {
+  const float v[] = {static_cast<float>(rect.left),  static_cast<float>(rect.top),
+                     static_cast<float>(rect.right), static_cast<float>(rect.top),
+                     static_cast<float>(rect.right), static_cast<float>(rect.bottom),
+                     static_cast<float>(rect.left),  static_cast<float>(rect.bottom)};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 0, v);
+  glDrawArrays(GL_QUADS, 0, 4);
+  glDisableClientState(GL_VERTEX_ARRAY);
+}
+
+void GlCanvas::DrawRectangle(const Rect& rect, const Color& fill) {
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glColor4ub(fill.r, fill.g, fill.b, fill.a);
+  FillQuad(rect);
+}
+
+void GlCanvas::DrawPath(const std::vector<Polyline>& lines, const LineStyle& style) {
+  const std::vector<CoverageVertex> triangles = PathTriangles(lines, style);
+  if (triangles.empty()) return;
+  std::vector<GlVertex> vertices(triangles.size());
+  Rect box{triangles[0].x, triangles[0].y, triangles[0].x, triangles[0].y};
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const CoverageVertex& t = triangles[i];
+    const auto alpha = static_cast<std::uint8_t>(std::lround(t.coverage * style.color.a));
+    vertices[i] = {t.x, t.y, {0, 0, 0, alpha}};
+    box = {std::min<double>(box.left, t.x), std::min<double>(box.top, t.y),
+           std::max<double>(box.right, t.x), std::max<double>(box.bottom, t.y)};
+  }
+  box = {std::floor(box.left), std::floor(box.top), std::ceil(box.right), std::ceil(box.bottom)};
+
+  // Pass 1: coverage into the alpha channel, the largest value where triangles overlap.
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  glBlendEquation(GL_MAX);
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_COLOR_ARRAY);
+  glVertexPointer(2, GL_FLOAT, sizeof(GlVertex), &vertices[0].x);
+  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(GlVertex), vertices[0].rgba);
+  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+  glDisableClientState(GL_COLOR_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+
+  // Pass 2: the colour, weighted by the coverage.
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA);
+  glColor4ub(style.color.r, style.color.g, style.color.b, 255);
+  FillQuad(box);
+
+  // Pass 3: alpha back to zero for the next path.
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  glDisable(GL_BLEND);
+  glColor4ub(0, 0, 0, 0);
+  FillQuad(box);
+  glEnable(GL_BLEND);
+}
+
+void GlCanvas::DrawText(const TextItem& text, const Color& color) {
+  const TextBitmap bitmap = font_.Rasterize(text.text, text.size);
+  if (bitmap.width == 0 || bitmap.height == 0) return;
+  const TextExtent extent = font_.Measure(text.text, text.size);
+  const Point pen = PenOrigin(extent, text.anchor, text.h, text.v, text.vertical);
+  // Glyphs are hinted to whole pixels, so the pen goes to a pixel corner too.
+  const double pen_x = std::round(pen.x);
+  const double pen_y = std::round(pen.y);
+  Rect quad;
+  const std::uint8_t* pixels = bitmap.coverage.data();
+  std::vector<std::uint8_t> rotated;
+  int columns = bitmap.width;
+  int rows = bitmap.height;
+  if (text.vertical) {
+    rotated = RotateCounterClockwise(bitmap);
+    pixels = rotated.data();
+    std::swap(columns, rows);
+    quad.left = pen_x - bitmap.baseline;
+    quad.top = pen_y + bitmap.pen_x - bitmap.width;
+  } else {
+    quad.left = pen_x - bitmap.pen_x;
+    quad.top = pen_y - bitmap.baseline;
+  }
+  quad.right = quad.left + columns;
+  quad.bottom = quad.top + rows;
+
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+  glBlendEquation(GL_FUNC_ADD);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glEnable(GL_TEXTURE_2D);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, columns, rows, 0, GL_ALPHA, GL_UNSIGNED_BYTE, pixels);
+  glColor4ub(color.r, color.g, color.b, color.a);
+  const float v[] = {static_cast<float>(quad.left),  static_cast<float>(quad.top),
+                     static_cast<float>(quad.right), static_cast<float>(quad.top),
+                     static_cast<float>(quad.right), static_cast<float>(quad.bottom),
+                     static_cast<float>(quad.left),  static_cast<float>(quad.bottom)};
+  const float uv[] = {0, 0, 1, 0, 1, 1, 0, 1};
+  glEnableClientState(GL_VERTEX_ARRAY);
+  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  glVertexPointer(2, GL_FLOAT, 0, v);
+  glTexCoordPointer(2, GL_FLOAT, 0, uv);
+  glDrawArrays(GL_QUADS, 0, 4);
+  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  glDisableClientState(GL_VERTEX_ARRAY);
+  glDisable(GL_TEXTURE_2D);
+}
+
+Image GlCanvas::Finish() {
+  glFinish();
+  Image image{width_, height_, std::vector<std::uint8_t>(buffer_.size())};
+  const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
+  for (int row = 0; row < height_; ++row) {
+    std::memcpy(&image.rgba[row * row_bytes], &buffer_[(height_ - 1 - row) * row_bytes], row_bytes);
+  }
+  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+  return image;
+}
+
+}  // namespace blocksim::renderer

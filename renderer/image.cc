@@ -1,0 +1,28 @@
+#include "renderer/image.h"
+
+#include <png.h>
+
+#include "core/errors.h"
+
+namespace blocksim::renderer {
+
+void WritePng(const Image& image, const std::string& path) {
+  std::vector<std::uint8_t> rgb;
+  rgb.reserve(static_cast<std::size_t>(image.width) * image.height * 3);
+  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
+    rgb.insert(rgb.end(), image.rgba.begin() + i, image.rgba.begin() + i + 3);
+  }
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  png.width = static_cast<png_uint_32>(image.width);
+  png.height = static_cast<png_uint_32>(image.height);
+  png.format = PNG_FORMAT_RGB;
+  // libpng's simplified writer adds no time stamp, so equal images give equal files.
+  if (!png_image_write_to_file(&png, path.c_str(), 0, rgb.data(), 0, nullptr)) {
+    const std::string message = png.message;
+    png_image_free(&png);
+    throw Error({path}, "cannot write PNG: " + message);
+  }
+}
+
+}  // namespace blocksim::renderer

@@ -1,0 +1,20 @@
+#pragma once
+// Legend size and placement. "Best" tries matplotlib's ten positions in matplotlib's order and
+// keeps the first that hides the least drawn data (vertices inside plus segments crossing the
+// box); a box over an inset costs more than any amount of data.
+
+#include <optional>
+#include <vector>
+
+#include "renderer/figure.h"
+#include "renderer/layout.h"
+
+namespace blocksim::renderer {
+
+// Nothing when the legend is off or no series has a label.
+std::optional<LegendLayout> LayoutLegend(const Axes& axes, const std::vector<LineStyle>& styles,
+                                         const PanelLayout& main,
+                                         const std::vector<Rect>& obstacles, const Theme& theme,
+                                         const TextMeasurer& measurer);
+
+}  // namespace blocksim::renderer
