@@ -1,0 +1,50 @@
+#pragma once
+// Parameter rules and conversions shared by the primitive blocks' constructors. A broken rule
+// throws ParameterError whose message reads "parameter '<name>' of <type> <rule>, got <value>",
+// the shape the registry uses for unknown or mistyped parameters.
+
+#include <string>
+#include <vector>
+
+#include "core/eigen_types.h"
+#include "core/port.h"
+
+namespace blocksim {
+
+// Throws ParameterError for `name` of block type `type`; `rule` reads as a predicate
+// ("must be positive, got 0").
+[[noreturn]] void FailParameter(const std::string& type, const std::string& name,
+                                const std::string& rule);
+
+// A port width: at least 1.
+int CheckWidth(const std::string& type, int width, const std::string& name = "width");
+
+// One width per port: at least one port, each of width at least 1.
+std::vector<int> CheckWidths(const std::string& type, std::vector<int> widths,
+                             const std::string& name);
+
+// Whole numbers, as a vector parameter holds them (e.g. Mux's widths "[2 1]").
+std::vector<int> ToIntegers(const std::string& type, const std::vector<double>& values,
+                            const std::string& name);
+
+// A vector parameter as an Eigen vector.
+Eigen::VectorXd ToEigen(const std::vector<double>& values);
+
+// `values` unchanged if it has at least one element.
+Eigen::VectorXd CheckNonEmpty(const std::string& type, Eigen::VectorXd values,
+                              const std::string& name);
+
+// An initial value for `size` elements: one value, used for every element, or exactly `size`.
+Eigen::VectorXd BroadcastInitial(const std::string& type, const Eigen::VectorXd& values, int size,
+                                 const std::string& name);
+
+// Sample hits at offset + k * period: the period positive and finite, the offset at least 0.
+// The parameters are named "period" and "offset".
+SampleTime CheckSampleTime(const std::string& type, double period, double offset);
+
+// One factor per character of `text`: +1 for `positive`, -1 for `negative` (Sum's "+-",
+// Product's "*/"). At least one character; any other character is an error.
+std::vector<double> ParseOperators(const std::string& type, const std::string& text, char positive,
+                                   char negative, const std::string& name);
+
+}  // namespace blocksim

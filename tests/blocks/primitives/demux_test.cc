@@ -1,0 +1,45 @@
+#include "blocks/math/demux.h"
+
+#include <gtest/gtest.h>
+
+#include "core/block_harness.h"
+#include "tests/blocks/primitives/primitive_test_support.h"
+
+namespace blocksim {
+namespace {
+
+using testing::ExpectParameterError;
+using testing::ExpectVectorNear;
+using testing::Vec;
+
+TEST(Demux, SplitsIntoConsecutivePieces) {
+  const Demux demux({2, 1});
+  EXPECT_EQ(demux.input_port(0).width, 3);
+  ASSERT_EQ(demux.num_outputs(), 2);
+  EXPECT_EQ(demux.output_port(1).name, "y2");
+  EXPECT_TRUE(demux.output_port(1).feedthrough.DependsOn(0));
+  BlockHarness h(demux);
+  h.SetInput(0, Vec({1, 2, 3}));
+  ExpectVectorNear(h.Output(0), Vec({1, 2}));
+  ExpectVectorNear(h.Output(1), Vec({3}));
+}
+
+TEST(Demux, FromParameters) {
+  const Demux demux(Parameters{{"widths", std::vector<double>{1, 1, 1}}});
+  BlockHarness h(demux);
+  h.SetInput(0, Vec({4, 5, 6}));
+  EXPECT_EQ(h.OutputValue(2), 6);
+}
+
+TEST(Demux, RejectsBadWidths) {
+  ExpectParameterError([] { Demux(std::vector<int>{}); }, "widths", "at least one width");
+  ExpectParameterError([] { Demux({2, -1}); }, "widths", "widths of at least 1");
+  ExpectParameterError(
+      [] {
+        Demux(Parameters{{"widths", std::vector<double>{0.5, 1}}});
+      },
+      "widths", "whole numbers");
+}
+
+}  // namespace
+}  // namespace blocksim

@@ -1,0 +1,34 @@
+#include "blocks/math/gain.h"
+
+#include <gtest/gtest.h>
+
+#include "core/block_harness.h"
+#include "tests/blocks/primitives/primitive_test_support.h"
+
+namespace blocksim {
+namespace {
+
+using testing::ExpectParameterError;
+using testing::ExpectVectorNear;
+using testing::Vec;
+
+TEST(Gain, ScalesEveryElement) {
+  const Gain gain(2.5, 3);
+  EXPECT_TRUE(gain.output_port(0).feedthrough.DependsOn(0));
+  BlockHarness h(gain);
+  // 2.5 * [1, -2, 0.4] = [2.5, -5, 1]
+  ExpectVectorNear(h.SetInput(0, Vec({1, -2, 0.4})).Output(0), Vec({2.5, -5, 1}));
+}
+
+TEST(Gain, FromParameters) {
+  const Gain gain(Parameters{{"k", -3.0}, {"width", 1.0}});
+  EXPECT_EQ(gain.k(), -3);
+  EXPECT_EQ(BlockHarness(gain).SetInput(0, 2.0).OutputValue(0), -6);
+}
+
+TEST(Gain, RejectsAWidthBelowOne) {
+  ExpectParameterError([] { Gain(1, 0); }, "width", "must be at least 1");
+}
+
+}  // namespace
+}  // namespace blocksim
