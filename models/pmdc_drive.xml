@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- The paper's drive (Section 6): a limiter of +-v_max before a permanent-magnet DC motor with
      Coulomb friction (eqs. 38, 40; Appendix A.1), and a speed sensor that adds Gaussian noise of
-     the given variance, drawn every noise_period seconds and held (variance 0: a clean sensor).
+     the given variance, drawn every noise_period seconds and held (variance 0: a clean sensor);
+     drives given the same noise_seed see the same noise sequence.
      Outputs: the true speed y after the gearbox, the measured speed, the voltage the motor
      receives, and the true x2 = y' and x3 = y'' - b0 v (the generalized disturbance an ESO with
      input gain b0 estimates). -->
@@ -19,6 +20,7 @@
     <parameter name="v_max" value="12" unit="V"/>
     <parameter name="noise_variance" value="0" unit="(rad/s)^2"/>
     <parameter name="noise_period" value="0.1" unit="s"/>
+    <parameter name="noise_seed" value="1"/>
   </parameters>
   <ports>
     <inport name="v"/>
@@ -32,7 +34,7 @@
   <blocks>
     <block name="limiter" type="Saturation" lower="-v_max" upper="v_max"/>
     <block name="motor" type="PmdcMotor" R="R" L="L" Kb="Kb" Kt="Kt" J="J" b="b" N="N" Fc="Fc" b0="b0"/>
-    <block name="noise" type="GaussianNoise" mean="0" variance="noise_variance" period="noise_period"/>
+    <block name="noise" type="GaussianNoise" mean="0" variance="noise_variance" period="noise_period" seed="noise_seed"/>
     <block name="sensor" type="Sum" signs="++"/>
   </blocks>
   <connections>
