@@ -1,0 +1,82 @@
+#include "tests/paper/paper_run.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "blocks/standard_blocks.h"
+#include "core/loader/diagram_loader.h"
+#include "core/simulator.h"
+
+namespace blocksim::testing {
+namespace {
+
+std::string DiagramPath(const std::string& name) {
+  const char* root = std::getenv("BLOCKSIM_SOURCE_DIR");
+  return std::string(root ? root : ".") + "/diagrams/paper/" + name + ".xml";
+}
+
+PaperRun Run(const std::string& name) {
+  LoadedDiagram loaded = LoadDiagram(DiagramPath(name), StandardBlocks());
+  CompiledModel model = CompileLoaded(loaded);
+  Simulator simulator(model, loaded.config, loaded.logs);
+  simulator.Run();
+  PaperRun run;
+  run.log = simulator.log();
+  for (int leaf = 0; leaf < model.num_blocks(); ++leaf) {
+    const BlockType* type = StandardBlocks().Find(model.block(leaf).type());
+    if (type && type->category == "indices") {
+      run.indices[model.block_name(leaf)] =
+          simulator.SignalValue(model.FindSignal(model.block_name(leaf) + ".J"));
+    }
+  }
+  return run;
+}
+
+}  // namespace
+
+std::vector<double> PaperRun::Signal(const std::string& name) const {
+  const int column = log.FindColumn(name);
+  if (column < 0) throw std::invalid_argument("no logged signal '" + name + "'");
+  return log.Column(column);
+}
+
+double PaperRun::Min(const std::string& name, double from, double to) const {
+  const std::vector<double> values = Signal(name);
+  double lowest = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (times()[i] >= from && times()[i] <= to) lowest = std::min(lowest, values[i]);
+  }
+  return lowest;
+}
+
+double PaperRun::Max(const std::string& name, double from, double to) const {
+  const std::vector<double> values = Signal(name);
+  double highest = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (times()[i] >= from && times()[i] <= to) highest = std::max(highest, values[i]);
+  }
+  return highest;
+}
+
+double PaperRun::RmsDeviation(const std::string& name, double reference, double from,
+                              double to) const {
+  const std::vector<double> values = Signal(name);
+  double sum = 0;
+  int count = 0;
+  for (size_t i = 0; i < values.size(); ++i) {
+    if (times()[i] < from || times()[i] > to) continue;
+    sum += (values[i] - reference) * (values[i] - reference);
+    ++count;
+  }
+  return std::sqrt(sum / count);
+}
+
+const PaperRun& RunPaperDiagram(const std::string& name) {
+  static std::map<std::string, PaperRun> runs;
+  auto it = runs.find(name);
+  if (it == runs.end()) it = runs.emplace(name, Run(name)).first;
+  return it->second;
+}
+
+}  // namespace blocksim::testing
