@@ -2,7 +2,7 @@
 <!-- Figure 6: parameter uncertainty. The perturbed plant has J = J(1 - 0.2), b = b(1 - 0.4) and
      R = R(1 - 0.5) (delta = -1, Delta_J = 0.2, Delta_b = 0.4, Delta_R = 0.5); the controllers
      keep the nominal b0 and their gains. Each controller drives a nominal and a perturbed motor.
-     No load step here (T_ext = 0); --set T_ext=2 adds the 5 s step of Figure 4. -->
+     No load step here (T_ext = 0); setting T_ext to 2 adds the 5 s step of Figure 4. -->
 <diagram name="fig6_uncertainty">
   <parameters>
     <parameter name="omega0" value="35" unit="rad/s"/>

@@ -1,0 +1,20 @@
+# The diagram loader: XML text -> neutral spec -> Diagram. Only this library sees pugixml and
+# muParser.
+blocksim_library(NAME loader
+  SOURCES
+    block_builder.cc
+    compile_loaded.cc
+    diagram_builder.cc
+    diagram_loader.cc
+    element_rules.cc
+    expression.cc
+    figure_parser.cc
+    parameter_scope.cc
+    port_reference.cc
+    seed.cc
+    simulation_settings.cc
+    spec_parser.cc
+    xml_source.cc
+    xml_tree.cc
+  DEPS blocksim::core
+  PRIVATE_DEPS pugixml::pugixml PkgConfig::MUPARSER)

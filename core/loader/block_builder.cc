@@ -1,0 +1,76 @@
+#include "core/loader/block_builder.h"
+
+#include <algorithm>
+
+#include "core/loader/join_names.h"
+#include "core/loader/seed.h"
+
+namespace blocksim {
+namespace {
+
+const ParameterSpec* FindSpec(const BlockType& type, const std::string& name) {
+  const auto spec = std::find_if(type.parameters.begin(), type.parameters.end(),
+                                 [&](const ParameterSpec& s) { return s.name == name; });
+  return spec == type.parameters.end() ? nullptr : &*spec;
+}
+
+ParameterValue Evaluate(const ParameterSpec& spec, const Argument& argument, const Scope& scope,
+                        const Origin& origin, const std::string& what) {
+  switch (spec.kind) {
+    case ParameterKind::kText:
+      return argument.text;
+    case ParameterKind::kVector:
+      return EvaluateVector(argument.text, scope, origin, what);
+    case ParameterKind::kNumber:
+    case ParameterKind::kInteger:
+      break;
+  }
+  return EvaluateNumber(argument.text, scope, origin, what);
+}
+
+ParameterValue SeedValue(const ParameterSpec& spec, std::uint64_t seed) {
+  if (spec.kind == ParameterKind::kText) return std::to_string(seed);
+  return static_cast<double>(seed);  // below 10^9, so exact
+}
+
+}  // namespace
+
+BuiltBlock BuildBlock(const BlockSpec& spec, const std::string& full_name, const Scope& scope,
+                      const BlockRegistry& registry, std::uint64_t run_seed) {
+  const std::string block = "block '" + full_name + "'";
+  const BlockType* type = registry.Find(spec.type);
+  if (!type) {
+    const std::string closest = registry.ClosestName(spec.type);
+    throw Error(spec.origin, block + ": unknown block type '" + spec.type + "'" +
+                                 (closest.empty() ? "" : " (did you mean '" + closest + "'?)"));
+  }
+  Parameters given;
+  for (const Argument& argument : spec.arguments) {
+    const ParameterSpec* parameter = FindSpec(*type, argument.name);
+    if (!parameter) {
+      throw ParameterError(
+          argument.name,
+          block + ": " + type->name + " has no parameter '" + argument.name +
+              "' (its parameters: " + JoinNames(type->parameters, &ParameterSpec::name) + ")",
+          spec.origin);
+    }
+    given.Set(argument.name, Evaluate(*parameter, argument, scope, spec.origin,
+                                      block + ": parameter '" + argument.name + "'"));
+  }
+  if (const ParameterSpec* seed = FindSpec(*type, "seed"); seed && !given.Has("seed")) {
+    given.Set("seed", SeedValue(*seed, DeriveBlockSeed(run_seed, full_name)));
+  }
+  try {
+    Parameters complete = BlockRegistry::Complete(*type, given);
+    std::unique_ptr<Block> made = type->make(complete);
+    return {std::move(made), {full_name, type->name, std::move(complete), spec.origin}};
+  } catch (const ParameterError& e) {
+    throw ParameterError(e.parameter(), block + ": " + e.message(), spec.origin);
+  } catch (const Error& e) {
+    throw Error(spec.origin, block + ": " + e.message());
+  } catch (const std::exception& e) {
+    throw Error(spec.origin, block + " (" + type->name + "): " + e.what());
+  }
+}
+
+}  // namespace blocksim

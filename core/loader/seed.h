@@ -1,0 +1,23 @@
+#pragma once
+// Seeds for blocks whose `seed` parameter a diagram leaves unset. The seed is mixed from the
+// run's seed and the block's full name, so two noise sources draw independent sequences while
+// the same run seed always gives the same seeds, on every platform (std::hash guarantees
+// neither).
+//
+//   seed = FNV-1a-64(run_seed as 8 little-endian bytes, then the full name) mod 10^9
+//
+// The modulus keeps the seed a whole number that an Integer parameter accepts.
+
+#include <cstdint>
+#include <string_view>
+
+namespace blocksim {
+
+inline constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
+
+// 64-bit FNV-1a of `bytes`, continuing from `hash`.
+std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash = kFnvOffsetBasis);
+
+std::uint64_t DeriveBlockSeed(std::uint64_t run_seed, std::string_view full_name);
+
+}  // namespace blocksim

@@ -1,0 +1,15 @@
+blocksim_test(NAME loader_tests
+  SOURCES
+    compile_loaded_test.cc
+    expression_test.cc
+    figure_test.cc
+    loader_errors_test.cc
+    loader_test.cc
+    loader_test_util.cc
+    model_test.cc
+    round_trip_test.cc
+    schema_test.cc
+    seed_test.cc
+    test_blocks.cc
+    xml_source_test.cc
+  DEPS blocksim::loader blocksim::blocks)

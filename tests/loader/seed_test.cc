@@ -1,0 +1,88 @@
+#include "core/loader/seed.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/loader/loader_test_util.h"
+#include "tests/loader/test_blocks.h"
+
+namespace blocksim::loader_test {
+namespace {
+
+TEST(SeedTest, Fnv1aMatchesPublishedTestVectors) {
+  // From the FNV reference test suite (Fowler, Noll, Vo).
+  EXPECT_EQ(Fnv1a64(""), 0xcbf29ce484222325ull);
+  EXPECT_EQ(Fnv1a64("a"), 0xaf63dc4c8601ec8cull);
+  EXPECT_EQ(Fnv1a64("foobar"), 0x85944171f73967e8ull);
+}
+
+TEST(SeedTest, BlockSeedHashesTheRunSeedBytesThenTheName) {
+  const std::string bytes = std::string("\x2a\x01\0\0\0\0\0\0", 8) + "plant/noise";
+  EXPECT_EQ(DeriveBlockSeed(0x12a, "plant/noise"), Fnv1a64(bytes) % 1000000000ull);
+}
+
+int SeedOf(const LoadedDiagram& loaded, const std::string& full_name) {
+  for (const BlockInstance& instance : loaded.blocks) {
+    if (instance.full_name == full_name) return instance.parameters.GetInteger("seed");
+  }
+  throw std::runtime_error("no block " + full_name);
+}
+
+class DiagramSeedTest : public testing::Test {
+ protected:
+  std::string Write(const std::string& simulation) {
+    files_.Write("m.xml", R"(<model><blocks>
+  <block name="n" type="Noise"/>
+</blocks></model>)");
+    return files_.Write("d.xml", "<diagram>" + simulation + R"(<blocks>
+  <block name="n1" type="Noise"/>
+  <block name="n2" type="Noise"/>
+  <block name="fixed" type="Noise" seed="5"/>
+  <block name="m" type="model" src="m.xml"/>
+</blocks></diagram>)");
+  }
+
+  TestFiles files_;
+};
+
+TEST_F(DiagramSeedTest, UnsetSeedsComeFromTheRunSeedAndTheFullName) {
+  const LoadedDiagram loaded = Load(Write("<simulation seed=\"7\"/>"));
+  EXPECT_EQ(loaded.seed, 7u);
+  EXPECT_EQ(SeedOf(loaded, "n1"), static_cast<int>(DeriveBlockSeed(7, "n1")));
+  EXPECT_EQ(SeedOf(loaded, "m/n"), static_cast<int>(DeriveBlockSeed(7, "m/n")));
+  EXPECT_NE(SeedOf(loaded, "n1"), SeedOf(loaded, "n2"));
+  EXPECT_EQ(SeedOf(loaded, "fixed"), 5);  // a seed the diagram sets is kept
+  // The block itself receives the seed.
+  for (const Diagram::BlockEntry& entry : loaded.diagram.blocks()) {
+    if (entry.name == "n2") {
+      EXPECT_EQ(dynamic_cast<const TestNoise&>(*entry.block).seed(), SeedOf(loaded, "n2"));
+    }
+  }
+}
+
+TEST_F(DiagramSeedTest, SameRunSeedSameSeeds) {
+  const std::string path = Write("<simulation seed=\"7\"/>");
+  const LoadedDiagram first = Load(path);
+  const LoadedDiagram second = Load(path);
+  for (const std::string name : {"n1", "n2", "m/n"}) {
+    EXPECT_EQ(SeedOf(first, name), SeedOf(second, name));
+  }
+}
+
+TEST_F(DiagramSeedTest, OptionSeedOverridesTheDiagramsAndChangesTheBlocks) {
+  const std::string path = Write("<simulation seed=\"7\"/>");
+  LoadOptions options;
+  options.seed = 8;
+  const LoadedDiagram loaded = Load(path, options);
+  EXPECT_EQ(loaded.seed, 8u);
+  EXPECT_EQ(SeedOf(loaded, "n1"), static_cast<int>(DeriveBlockSeed(8, "n1")));
+  EXPECT_NE(SeedOf(loaded, "n1"), SeedOf(Load(path), "n1"));
+}
+
+TEST_F(DiagramSeedTest, RunSeedDefaultsToOne) {
+  const LoadedDiagram loaded = Load(Write(""));
+  EXPECT_EQ(loaded.seed, 1u);
+  EXPECT_EQ(SeedOf(loaded, "n1"), static_cast<int>(DeriveBlockSeed(1, "n1")));
+}
+
+}  // namespace
+}  // namespace blocksim::loader_test
