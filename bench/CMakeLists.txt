@@ -2,3 +2,10 @@
 add_executable(blocksim_bench_render render_bench.cc)
 target_link_libraries(blocksim_bench_render PRIVATE blocksim::renderer benchmark::benchmark)
 blocksim_warnings(blocksim_bench_render)
+
+add_executable(blocksim_bench_simulation simulation_bench.cc)
+target_link_libraries(blocksim_bench_simulation PRIVATE blocksim::loader blocksim::blocks
+                      benchmark::benchmark)
+target_compile_definitions(blocksim_bench_simulation PRIVATE
+                           BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+blocksim_warnings(blocksim_bench_simulation)

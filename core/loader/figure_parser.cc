@@ -11,8 +11,9 @@
 namespace blocksim {
 namespace {
 
-constexpr std::array<std::string_view, 5> kCorners = {"upper right", "lower right", "upper left",
-                                                      "lower left", "center right"};
+// The renderer's placements: a named corner, or "best" (where it covers the least data).
+constexpr std::array<std::string_view, 5> kCorners = {"best", "upper right", "lower right",
+                                                      "upper left", "lower left"};
 constexpr std::array<std::string_view, 4> kDashes = {"solid", "dashed", "dotted", "dashdot"};
 constexpr std::array<std::string_view, 10> kTabColors = {
     "blue", "orange", "green", "red", "purple", "brown", "pink", "gray", "olive", "cyan"};
@@ -40,7 +41,7 @@ std::string OneOf(const XmlElement& element, std::string_view attribute, std::st
 }
 
 bool IsCorner(std::string_view name) { return Contains(kCorners, name); }
-bool IsLegend(std::string_view name) { return name == "best" || name == "none" || IsCorner(name); }
+bool IsLegend(std::string_view name) { return name == "none" || IsCorner(name); }
 bool IsDash(std::string_view name) { return Contains(kDashes, name); }
 bool IsColor(std::string_view name) {
   if (name.size() == 7 && name[0] == '#') {
@@ -124,7 +125,7 @@ FigureAxesSpec ParseAxes(const XmlElement& element, const FigureSpec& figure) {
   if (const std::string* ylim = element.Find("ylim"))
     axes.ylim = PlainRange(element, "ylim", *ylim);
   axes.legend =
-      OneOf(element, "legend", "best", IsLegend, "'best', 'none' or one of " + Join(kCorners));
+      OneOf(element, "legend", "best", IsLegend, "'none' or one of " + Join(kCorners));
   for (const XmlElement& child : element.children) {
     if (child.name == "line") {
       axes.lines.push_back(ParseLine(child));

@@ -30,7 +30,7 @@ struct FigureLineSpec {
 struct FigureInsetSpec {
   std::pair<double, double> xlim;
   std::pair<double, double> ylim;
-  std::string corner;  // "upper right", "lower right", "upper left", "lower left", "center right"
+  std::string corner;  // "best", "upper right", "lower right", "upper left", "lower left"
   Origin origin;
 };
 

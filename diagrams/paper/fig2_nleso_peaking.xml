@@ -42,7 +42,7 @@
     <axes row="0" col="0" title="(a) speed x1 = y and its estimate" xlabel="t [s]" ylabel="rad/s">
       <line signal="y" label="x1 (y)"/>
       <line signal="xhat1" label="xhat1" dash="dashed"/>
-      <inset xlim="0 0.25" ylim="-0.1 0.6" corner="center right"/>
+      <inset xlim="0 0.25" ylim="-0.1 0.6" corner="best"/>
     </axes>
     <axes row="0" col="1" title="(b) acceleration x2 and its estimate" xlabel="t [s]" ylabel="rad/s^2">
       <line signal="x2" label="x2"/>

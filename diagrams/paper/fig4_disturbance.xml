@@ -7,14 +7,17 @@
     <parameter name="omega0" value="35" unit="rad/s"/>
     <parameter name="T_ext" value="2" unit="N*m"/>
     <parameter name="t_load" value="5" unit="s"/>
+    <!-- The SOND's weight of its tanh term; 0 turns it into the linear tracking differentiator
+         z2' = -sigma^2 (z1 - r) - sigma z2 (the sensitivity study in docs/reproduction.md). -->
+    <parameter name="sond_a" value="0.97893"/>
   </parameters>
   <simulation stop="10" solver="rk4" step="1e-4" output-step="1e-3"/>
   <blocks>
     <block name="ref" type="Step" time="0" before="0" after="1"/>
     <block name="load" type="Step" time="t_load" before="0" after="T_ext"/>
-    <block name="nleso" type="model" src="../../models/eadrc_nleso.xml" omega0="omega0"/>
+    <block name="nleso" type="model" src="../../models/eadrc_nleso.xml" omega0="omega0" a="sond_a"/>
     <block name="nleso_drive" type="model" src="../../models/pmdc_drive.xml"/>
-    <block name="leso" type="model" src="../../models/eadrc_leso.xml" omega0="omega0"/>
+    <block name="leso" type="model" src="../../models/eadrc_leso.xml" omega0="omega0" a="sond_a"/>
     <block name="leso_drive" type="model" src="../../models/pmdc_drive.xml"/>
     <block name="itae_nleso" type="Itae"/>
     <block name="itae_leso" type="Itae"/>

@@ -3,27 +3,11 @@
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <new>
 
+#include "tests/core/allocation_counter.h"
 #include "tests/core/diagram_runner.h"
 
-namespace {
-std::atomic<long> allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  ++allocations;
-  if (void* p = std::malloc(size ? size : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 namespace blocksim {
 namespace {
@@ -59,9 +43,9 @@ void ExpectNoAllocationDuringRun(const std::string& solver) {
   config.step = 1e-3;
   config.output_step = 1e-2;
   Simulator simulator(model, config, {{"x.y", -1, "x"}, {"hold.y", -1, "held"}});
-  const long before = allocations.load();
+  const long before = testing::AllocationCount();
   const RunStats stats = simulator.Run();
-  const long during = allocations.load() - before;
+  const long during = testing::AllocationCount() - before;
   EXPECT_EQ(during, 0) << solver;
   EXPECT_GT(stats.events, 0) << solver << ": the loop should have crossed zero";
   EXPECT_EQ(simulator.log().rows(), 101u);
@@ -71,10 +55,10 @@ TEST(Allocations, NoneDuringAFixedStepRun) { ExpectNoAllocationDuringRun("rk4");
 TEST(Allocations, NoneDuringAnAdaptiveRun) { ExpectNoAllocationDuringRun("dopri5"); }
 
 TEST(Allocations, TheCounterSeesAllocations) {
-  const long before = allocations.load();
+  const long before = testing::AllocationCount();
   auto* p = new std::vector<double>(100);
   delete p;
-  EXPECT_GE(allocations.load() - before, 2);
+  EXPECT_GE(testing::AllocationCount() - before, 2);
 }
 
 }  // namespace

@@ -77,11 +77,11 @@ TEST_F(FigureErrorTest, StylesFromTheDocumentedSets) {
       "<figure file=\"f.png\">\n  <axes>\n    <line signal=\"w\" dash=\"dots\"/></axes></figure>",
       "7:5", {"attribute 'dash' of <line> must be one of 'solid', 'dashed', 'dotted', 'dashdot'"}));
   EXPECT_TRUE(FailsAtLine("<figure file=\"f.png\">\n  <axes legend=\"top\"/></figure>", "6:3",
-                          {"attribute 'legend' of <axes> must be 'best', 'none' or one of"}));
+                          {"attribute 'legend' of <axes> must be 'none' or one of 'best'"}));
   EXPECT_TRUE(FailsAtLine(
       "<figure file=\"f.png\">\n  <axes>\n    <inset xlim=\"0 1\" ylim=\"0 1\" corner=\"middle\"/>"
       "</axes></figure>",
-      "7:5", {"attribute 'corner' of <inset> must be one of 'upper right'"}));
+      "7:5", {"attribute 'corner' of <inset> must be one of 'best', 'upper right'"}));
 }
 
 TEST_F(FigureErrorTest, AxesInsideTheGridWithoutOverlap) {

@@ -1,0 +1,17 @@
+#pragma once
+// `blocksim blocks [TYPE] [--markdown]`: the block reference on the terminal.
+
+#include <ostream>
+#include <string>
+
+namespace blocksim {
+
+struct BlocksOptions {
+  std::string type;  // empty: every type
+  bool markdown = false;
+};
+
+// Returns the exit code: 0, or 1 for an unknown type.
+int BlocksCommand(const BlocksOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace blocksim

@@ -1,0 +1,115 @@
+#include "apps/metrics.h"
+
+#include <cmath>
+
+#include "apps/version.h"
+#include "core/atomic_file.h"
+
+namespace blocksim {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json RunFacts(const SimulatorConfig& config, const Simulator& simulator,
+              const RunOutcome& outcome) {
+  Json run;
+  run["solver"] = config.solver;
+  run["start"] = config.start;
+  run["stop"] = config.stop;
+  run["step"] = config.step;
+  if (!IsFixedStep(config.solver)) {
+    run["rtol"] = config.rtol;
+    run["atol"] = config.atol;
+  }
+  run["end_time"] = simulator.time();
+  const RunStats& stats = simulator.stats();
+  run["steps"] = stats.steps;
+  run["rejected_steps"] = stats.rejected_steps;
+  run["events"] = stats.events;
+  run["derivative_evaluations"] = stats.derivative_evaluations;
+  run["wall_seconds"] = outcome.wall_seconds;
+  return run;
+}
+
+Json BlockOutputs(const CompiledModel& model, int leaf, const Simulator& simulator) {
+  const Block& block = model.block(leaf);
+  auto port_value = [&](int port) {
+    const SignalSlot slot =
+        model.FindSignal(model.block_name(leaf) + "." + block.output_port(port).name);
+    if (slot.width == 1) return Json(simulator.SignalValue(slot));
+    Json elements = Json::array();
+    for (int e = 0; e < slot.width; ++e) elements.push_back(simulator.SignalValue(slot, e));
+    return elements;
+  };
+  if (block.num_outputs() == 1) return port_value(0);
+  Json ports = Json::object();
+  for (int port = 0; port < block.num_outputs(); ++port) {
+    ports[block.output_port(port).name] = port_value(port);
+  }
+  return ports;
+}
+
+Json Indices(const CompiledModel& model, const Simulator& simulator,
+             const BlockRegistry& registry) {
+  Json indices = Json::object();
+  for (int leaf = 0; leaf < model.num_blocks(); ++leaf) {
+    const BlockType* type = registry.Find(model.block(leaf).type());
+    if (type && type->category == "indices") {
+      indices[model.block_name(leaf)] = BlockOutputs(model, leaf, simulator);
+    }
+  }
+  return indices;
+}
+
+// Extremes ignore NaN samples; a column without a finite or infinite sample has null extremes.
+Json SignalSummary(const SignalLog& log, size_t column) {
+  std::optional<size_t> lowest, highest;
+  for (size_t row = 0; row < log.rows(); ++row) {
+    const double value = log.value(row, column);
+    if (std::isnan(value)) continue;
+    if (!lowest || value < log.value(*lowest, column)) lowest = row;
+    if (!highest || value > log.value(*highest, column)) highest = row;
+  }
+  auto value_at = [&](std::optional<size_t> row) {
+    return row ? Json(log.value(*row, column)) : Json();
+  };
+  auto time_at = [&](std::optional<size_t> row) { return row ? Json(log.times()[*row]) : Json(); };
+  Json summary;
+  summary["min"] = value_at(lowest);
+  summary["min_time"] = time_at(lowest);
+  summary["max"] = value_at(highest);
+  summary["max_time"] = time_at(highest);
+  summary["final"] = log.rows() ? Json(log.value(log.rows() - 1, column)) : Json();
+  return summary;
+}
+
+}  // namespace
+
+Json MetricsJson(const LoadedDiagram& loaded, const CompiledModel& model,
+                 const Simulator& simulator, const BlockRegistry& registry,
+                 const RunOutcome& outcome) {
+  Json metrics;
+  metrics["diagram"] = loaded.name;
+  metrics["file"] = loaded.path;
+  metrics["blocksim_version"] = kBlocksimVersion;
+  metrics["seed"] = loaded.seed;
+  metrics["run"] = RunFacts(simulator.config(), simulator, outcome);
+  metrics["indices"] = Indices(model, simulator, registry);
+  Json signals = Json::object();
+  const SignalLog& log = simulator.log();
+  for (size_t column = 0; column < log.columns(); ++column) {
+    signals[log.names()[column]] = SignalSummary(log, column);
+  }
+  metrics["signals"] = std::move(signals);
+  if (!outcome.error.empty()) {
+    metrics["error"] = outcome.error;
+    metrics["error_time"] = outcome.error_time ? Json(*outcome.error_time) : Json();
+  }
+  return metrics;
+}
+
+void WriteMetrics(const nlohmann::ordered_json& metrics, const std::string& path) {
+  WriteFileAtomically(path, [&](std::ostream& out) { out << metrics.dump(2) << '\n'; });
+}
+
+}  // namespace blocksim

@@ -1,0 +1,25 @@
+#pragma once
+// `blocksim plot FILE.csv --y a,b -o plot.png`: a quick figure of any numeric CSV file.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace blocksim {
+
+struct PlotOptions {
+  std::string csv;
+  std::string x = "time";
+  std::vector<std::string> y;
+  std::string output;
+  std::string title;
+  std::string xlabel;  // empty: the x column's name
+  std::string ylabel;
+  int width = 1600;
+  int height = 1200;
+};
+
+// Returns 0, or 1 when the file cannot be read or plotted (the message names file:line:column).
+int PlotCommand(const PlotOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace blocksim

@@ -1,0 +1,121 @@
+#include "apps/run_command.h"
+
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <optional>
+#include <set>
+
+#include "apps/error_report.h"
+#include "apps/figure_builder.h"
+#include "apps/metrics.h"
+#include "apps/progress_bar.h"
+#include "blocks/standard_blocks.h"
+#include "core/errors.h"
+#include "renderer/render.h"
+
+namespace blocksim {
+namespace {
+
+namespace fs = std::filesystem;
+
+void CreateDirectories(const fs::path& dir) {
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) throw Error({dir.string()}, "cannot create the output directory: " + error.message());
+}
+
+RunOutcome Simulate(Simulator& simulator, const std::string& file, const std::string& name,
+                    bool progress, std::ostream& err) {
+  std::optional<ProgressBar> bar;
+  if (progress) {
+    bar.emplace(err, name, simulator.config().start, simulator.config().stop);
+    simulator.SetProgressCallback([&](double time) { bar->Update(time); });
+  }
+  RunOutcome outcome;
+  const auto start = std::chrono::steady_clock::now();
+  try {
+    outcome.wall_seconds = simulator.Run().wall_seconds;
+    return outcome;
+  } catch (const SimulationError& error) {
+    outcome.error = ErrorReport(error, file);
+    outcome.error_time = error.time();
+  } catch (const std::exception& error) {
+    outcome.error = ErrorReport(error, file);
+  }
+  outcome.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+// A failed run draws no figures; figures of an earlier run would contradict its metrics.json.
+void RemoveFigures(const std::vector<FigureSpec>& figures, const fs::path& dir) {
+  for (const FigureSpec& figure : figures) {
+    std::error_code ignored;
+    fs::remove(dir / figure.file, ignored);
+  }
+}
+
+void WriteOutputs(const PreparedDiagram& prepared, const RunOutcome& outcome, const fs::path& dir) {
+  const Simulator& simulator = prepared.simulator();
+  simulator.log().WriteCsv((dir / "signals.csv").string());
+  WriteMetrics(
+      MetricsJson(prepared.loaded(), prepared.model(), simulator, StandardBlocks(), outcome),
+      (dir / "metrics.json").string());
+  if (!outcome.error.empty()) {
+    RemoveFigures(prepared.loaded().figures, dir);
+    return;
+  }
+  for (const FigureSpec& spec : prepared.loaded().figures) {
+    const fs::path path = dir / spec.file;
+    CreateDirectories(path.parent_path());
+    renderer::RenderPng(BuildFigure(spec, simulator.log()), path.string());
+  }
+}
+
+std::string Summary(const std::string& name, const Simulator& simulator, const RunOutcome& outcome,
+                    const fs::path& dir) {
+  char seconds[32];
+  std::snprintf(seconds, sizeof seconds, "%.3g s", outcome.wall_seconds);
+  return name + ": " + std::to_string(simulator.stats().steps) + " steps, " + seconds + " -> " +
+         (dir / "").string();
+}
+
+// Returns whether the diagram ran and every output was written.
+bool RunFile(const std::string& file, const RunOptions& options, std::set<std::string>& names,
+             std::ostream& out, std::ostream& err) {
+  try {
+    PreparedDiagram prepared(file, options.load, options.settings);
+    const std::string& name = prepared.loaded().name;
+    if (!names.insert(name).second) {
+      throw Error({file}, "another diagram of this run is also named '" + name +
+                              "'; their outputs would overwrite each other");
+    }
+    const fs::path dir = fs::path(options.output_dir) / name;
+    CreateDirectories(dir);
+    const RunOutcome outcome =
+        Simulate(prepared.simulator(), file, name, options.progress && !options.quiet, err);
+    WriteOutputs(prepared, outcome, dir);
+    if (!outcome.error.empty()) {
+      err << outcome.error << '\n';
+      return false;
+    }
+    if (!options.quiet) out << Summary(name, prepared.simulator(), outcome, dir) << '\n';
+    return true;
+  } catch (const std::exception& error) {
+    err << ErrorReport(error, file) << '\n';
+    return false;
+  }
+}
+
+}  // namespace
+
+int RunCommand(const RunOptions& options, std::ostream& out, std::ostream& err) {
+  std::set<std::string> names;
+  bool ok = true;
+  for (const std::string& file : options.files) ok = RunFile(file, options, names, out, err) && ok;
+  return ok ? 0 : 1;
+}
+
+}  // namespace blocksim

@@ -1,0 +1,18 @@
+#pragma once
+// `blocksim validate FILE...`: loads and compiles each diagram and checks its logged signals and
+// figures, without running it.
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace blocksim {
+
+struct ValidateOptions {
+  std::vector<std::string> files;
+};
+
+// Prints "FILE: ok" per valid diagram to `out` and the errors to `err`; returns 1 if any failed.
+int ValidateCommand(const ValidateOptions& options, std::ostream& out, std::ostream& err);
+
+}  // namespace blocksim

@@ -1,0 +1,73 @@
+// Simulation speed. The paper's Figure 4 run (two closed ADRC loops, 1e5 rk4 steps) timed on its
+// own, and the engine's overhead as a ratio: the same harmonic oscillator integrated by the
+// engine (two Integrator blocks and a Gain) and by Boost.Odeint on a hand-written right-hand
+// side, with the same rk4 stepper and step count. run_benchmarks.sh prints the ratio of medians.
+
+#include <benchmark/benchmark.h>
+
+#include <boost/numeric/odeint.hpp>
+#include <vector>
+
+#include "blocks/standard_blocks.h"
+#include "core/loader/diagram_loader.h"
+#include "core/simulator.h"
+
+namespace {
+
+using namespace blocksim;
+
+constexpr double kStop = 10.0;
+constexpr double kStep = 1e-4;
+
+void BM_PaperFigure4Run(benchmark::State& state) {
+  const std::string path = std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/paper/fig4_disturbance.xml";
+  for (auto _ : state) {
+    state.PauseTiming();
+    LoadedDiagram loaded = LoadDiagram(path, StandardBlocks());
+    CompiledModel model = CompileLoaded(loaded);
+    Simulator simulator(model, loaded.config, loaded.logs);
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(simulator.Run());
+  }
+}
+BENCHMARK(BM_PaperFigure4Run)->Unit(benchmark::kMillisecond);
+
+void BM_OscillatorEngine(benchmark::State& state) {
+  for (auto _ : state) {
+    state.PauseTiming();
+    Diagram d("oscillator");
+    d.Add("v", StandardBlocks().Make("Integrator", {}));
+    d.Add("x", StandardBlocks().Make("Integrator", {{"x0", 1.0}}));
+    d.Add("minus", StandardBlocks().Make("Gain", {{"k", -1.0}}));
+    d.Connect("v.y", "x.u");
+    d.Connect("x.y", "minus.u");
+    d.Connect("minus.y", "v.u");
+    CompiledModel model = CompiledModel::Compile(std::move(d));
+    Simulator simulator(model, SimulatorConfig{.solver = "rk4", .stop = kStop, .step = kStep,
+                                               .output_step = 1e-3},
+                        {{"x.y", -1, "x"}});
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(simulator.Run());
+  }
+}
+BENCHMARK(BM_OscillatorEngine)->Unit(benchmark::kMillisecond);
+
+// The baseline: x'' = -x written straight into Odeint, nothing logged.
+void BM_OscillatorHandWritten(benchmark::State& state) {
+  namespace odeint = boost::numeric::odeint;
+  for (auto _ : state) {
+    std::vector<double> x = {1.0, 0.0};
+    odeint::runge_kutta4<std::vector<double>> stepper;
+    auto rhs = [](const std::vector<double>& s, std::vector<double>& ds, double) {
+      ds[0] = s[1];
+      ds[1] = -s[0];
+    };
+    odeint::integrate_n_steps(stepper, rhs, x, 0.0, kStep, static_cast<size_t>(kStop / kStep));
+    benchmark::DoNotOptimize(x);
+  }
+}
+BENCHMARK(BM_OscillatorHandWritten)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,56 @@
+#pragma once
+// Nleso: the paper's nonlinear extended state observer of order n, eqs. (10), (11) and, for
+// n = 2, (36):
+//
+//   xhat_i'     = xhat_{i+1} + beta_i g_i(w0 e)             i = 1 .. n - 1
+//   xhat_n'     = xhat_{n+1} + b0 u + beta_n g_n(w0 e)
+//   xhat_{n+1}' = beta_{n+1} g_{n+1}(w0 e)
+//   g_i(x)      = c_i (K_alpha |x|^alpha sgn(x) + K_beta |x|^beta x)
+//   e = y - xhat1,   beta_i = a_i w0^(i - 1),   a_i = C(n + 1, i)
+//
+// g_i is odd with g_i(0) = 0 and continuous (|x|^alpha sgn(x) has an infinite slope at 0 for
+// alpha < 1 but no jump), so the observer needs no zero crossing. With alpha = 1, K_beta = 0 and
+// c_i K_alpha = 1 it is the Leso with beta_i = a_i w0^i. The defaults are the paper's (Section 6):
+// n = 2, w0 = 35, beta = (3, 105, 1225), c = (0.5, 0.125, 0.0625), K_alpha = 0.99927 (printed
+// "K_it"), alpha = 0.301361, K_beta = 0.38, beta = 0.305151; the exponent beta is the parameter
+// beta_exponent here, since beta names the gains.
+//
+// Ports: inputs y, u; output xhat (width n + 1) from the state only (extended_state_observer.h).
+
+#include <vector>
+
+#include "blocks/adrc/extended_state_observer.h"
+#include "core/block_registry.h"
+
+namespace blocksim {
+
+struct NlesoSettings : EsoSettings {
+  std::vector<double> c = {0.5, 0.125, 0.0625};  // c_1 .. c_{n+1}
+  double K_alpha = 0.99927;
+  double alpha = 0.301361;
+  double K_beta = 0.38;
+  double beta_exponent = 0.305151;
+};
+
+class Nleso final : public ExtendedStateObserver {
+ public:
+  explicit Nleso(const NlesoSettings& settings);
+  explicit Nleso(const Parameters& parameters);
+  static BlockType Describe();
+
+  // beta_i = C(n + 1, i) w0^(i - 1), eq. (10).
+  static double BandwidthGain(int n, int i, double w0);
+
+  // g(x) / c_i = K_alpha |x|^alpha sgn(x) + K_beta |x|^beta x, eq. (11) without its c_i.
+  double G(double x) const;
+
+ protected:
+  void Injection(double e, VectorRef injection) const override;
+
+ private:
+  double w0_;
+  Eigen::VectorXd beta_c_;  // beta_i c_i
+  double K_alpha_, alpha_, K_beta_, beta_exponent_;
+};
+
+}  // namespace blocksim

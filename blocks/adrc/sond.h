@@ -1,0 +1,46 @@
+#pragma once
+// Sond: second-order nonlinear differentiator, the paper's tracking differentiator (Section 5,
+// its ref. [43]).
+//
+//   z1' = z2
+//   z2' = -sigma^2 [ a tanh(b (z1 - r) / c) + (1 - a) (z1 - r) ] - sigma z2
+//
+// The paper names SOND and gives its parameters (a = 0.97893, b = 5.58718, c = 8.38639,
+// sigma = 26.5, Section 6) but not its equations, and the reference's equations are not
+// available. The law above is a reconstruction from the reference's abstract, which describes a
+// tanh term combined with a linear term: it tracks a constant r without offset (the bracket is
+// zero only at z1 = r), behaves like the linear TD sigma^2 (z1 - r) with gain
+// a b / c + 1 - a near the target, and saturates its tanh part for large errors. It is
+// uncertain: replacing it by the linear TD (LinearTd with zeta = 0.5, which is this law with
+// a = 0) changes the paper's closed-loop ITAE by up to about 12 %.
+//
+// Ports: input r; outputs z1 and z2 from the state only (see tracking_differentiator.h).
+
+#include <vector>
+
+#include "blocks/adrc/tracking_differentiator.h"
+#include "core/block_registry.h"
+
+namespace blocksim {
+
+struct SondSettings {
+  double a = 0.97893;   // weight of the tanh term, 0..1
+  double b = 5.58718;   // slope factor inside tanh
+  double c = 8.38639;   // error scale inside tanh
+  double sigma = 26.5;  // speed factor [1/s]
+  std::vector<double> z0 = {0, 0};
+};
+
+class Sond final : public TrackingDifferentiator {
+ public:
+  explicit Sond(const SondSettings& settings);
+  explicit Sond(const Parameters& parameters);
+  static BlockType Describe();
+
+  double Acceleration(double error, double z2) const override;
+
+ private:
+  double a_, b_, c_, sigma_;
+};
+
+}  // namespace blocksim

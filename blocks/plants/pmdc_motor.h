@@ -1,0 +1,83 @@
+#pragma once
+// PmdcMotor: permanent magnet DC motor with gearbox, Coulomb friction and an external load
+// torque, in its physical form (the paper's eqs. (38), (A.1) and (40)):
+//
+//   J w' = Kt i - T_L - b w
+//   L i' = -R i + v - Kb w
+//   T_L  = (T_ext + Fc sgn(w)) / N
+//   y    = w / N
+//
+// w is the motor-side speed, y the load speed after the gearbox; T_ext and Fc act at the load
+// side and reach the motor divided by N.
+//
+// Friction. sgn(w) switches where the speed crosses zero, so it is a zero crossing, g = w, and
+// the friction term uses the crossing's mode (held over a major step) rather than the live sign
+// of w: the solver integrates a smooth right-hand side and the switch happens exactly at the
+// located crossing. With the mode at 0 (w exactly 0 at the start of a step) the friction is 0,
+// as sgn(0) = 0 in the paper; there is no stiction model. With Fc = 0 the block declares no
+// crossing.
+//
+// Generalized disturbance. For a second-order ESO on y with input gain b0, the plant is
+// y'' = x3 + b0 v, and x3 is everything in y'' except b0 v (the paper's x3 = L(t), Section 3).
+// The block gives it from its own equations,
+//
+//   x3 = y'' - b0 v,   y'' = w'' / N,   w'' = (Kt i' - b w' - T_L') / J,
+//
+// taking T_L' = 0: between events T_ext is piecewise constant and the friction mode is held (at
+// a step of T_ext or a friction switch, T_L' is an impulse and x3 is undefined). b0 defaults to
+// this motor's Kt / (L J N); a diagram whose observer keeps a nominal b0 while the plant's
+// constants change (the paper's Fig. 6) sets b0 here to the observer's value, so that x3 is the
+// disturbance that observer estimates.
+//
+// Ports: inputs v [V] (armature voltage) and T_ext [N*m] (load torque, load side); outputs
+// y [rad/s] (load speed), w [rad/s] (motor speed), i [A] (current), all from the state only;
+// dw [rad/s^2] (w') and dy [rad/s^2] (y' = w' / N), which read T_ext; x3 [rad/s^2], which reads
+// v and T_ext.
+
+#include "blocks/plants/pmdc_constants.h"
+#include "core/block.h"
+#include "core/block_registry.h"
+
+namespace blocksim {
+
+struct PmdcMotorSettings {
+  PmdcConstants motor = {};
+  double Fc = 1;  // Coulomb friction torque at the load side [N*m]
+  double w0 = 0;  // initial motor speed [rad/s]
+  double i0 = 0;  // initial current [A]
+  double b0 = 0;  // input gain that the x3 output is relative to; 0: motor.InputGain()
+};
+
+class PmdcMotor final : public Block {
+ public:
+  static constexpr int kVoltage = 0;            // input v
+  static constexpr int kExternalTorque = 1;     // input T_ext
+  static constexpr int kLoadSpeed = 0;          // output y
+  static constexpr int kMotorSpeed = 1;         // output w
+  static constexpr int kCurrent = 2;            // output i
+  static constexpr int kMotorAcceleration = 3;  // output dw
+  static constexpr int kLoadAcceleration = 4;   // output dy
+  static constexpr int kDisturbance = 5;        // output x3
+
+  explicit PmdcMotor(const PmdcMotorSettings& settings);
+  explicit PmdcMotor(const Parameters& parameters);
+  static BlockType Describe();
+
+  const PmdcConstants& constants() const { return c_; }
+  double b0() const { return b0_; }
+
+  void CalcOutput(int port, const Context& context, VectorRef output) const override;
+  void CalcDerivatives(const Context& context, VectorRef derivatives) const override;
+  void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
+
+ private:
+  // T_L with the friction sign from the mode.
+  double LoadTorque(const Context& context) const;
+  double MotorAcceleration(const Context& context) const;
+
+  PmdcConstants c_;
+  double Fc_;
+  double b0_;
+};
+
+}  // namespace blocksim

@@ -1,0 +1,38 @@
+#include "blocks/adrc/adrc_law.h"
+#include "blocks/adrc/fhan_td.h"
+#include "blocks/adrc/han_eso.h"
+#include "blocks/adrc/inlsef.h"
+#include "blocks/adrc/leso.h"
+#include "blocks/adrc/linear_td.h"
+#include "blocks/adrc/nleso.h"
+#include "blocks/adrc/nlsef.h"
+#include "blocks/adrc/sond.h"
+#include "blocks/plants/pmdc_motor.h"
+#include "blocks/plants/pmdc_motor_brunovsky.h"
+#include "blocks/sinks/iae.h"
+#include "blocks/sinks/ise.h"
+#include "blocks/sinks/isu.h"
+#include "blocks/sinks/itae.h"
+#include "blocks/standard_blocks.h"
+
+namespace blocksim {
+
+void RegisterAdrcBlocks(BlockRegistry& registry) {
+  registry.Add(PmdcMotor::Describe());
+  registry.Add(PmdcMotorBrunovsky::Describe());
+  registry.Add(Sond::Describe());
+  registry.Add(LinearTd::Describe());
+  registry.Add(FhanTd::Describe());
+  registry.Add(Inlsef::Describe());
+  registry.Add(Nlsef::Describe());
+  registry.Add(Leso::Describe());
+  registry.Add(Nleso::Describe());
+  registry.Add(HanEso::Describe());
+  registry.Add(AdrcLaw::Describe());
+  registry.Add(Itae::Describe());
+  registry.Add(Iae::Describe());
+  registry.Add(Ise::Describe());
+  registry.Add(Isu::Describe());
+}
+
+}  // namespace blocksim

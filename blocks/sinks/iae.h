@@ -1,0 +1,28 @@
+#pragma once
+// Iae: integral of absolute error,
+//
+//   J = int_{t_start}^{t_stop} |r - y| dt
+//
+// |r - y| has a kink where y crosses r but no jump, so the integrand needs no zero crossing.
+//
+// Ports: inputs r (reference) and y (output); output J from the state only
+// (performance_index.h).
+
+#include "blocks/sinks/performance_index.h"
+#include "core/block_registry.h"
+
+namespace blocksim {
+
+class Iae final : public PerformanceIndex {
+ public:
+  static constexpr int kReference = 0;  // input r
+  static constexpr int kOutput = 1;     // input y
+
+  explicit Iae(const IndexWindow& window = {});
+  explicit Iae(const Parameters& parameters);
+  static BlockType Describe();
+
+  double Integrand(const Context& context) const override;
+};
+
+}  // namespace blocksim

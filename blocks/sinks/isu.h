@@ -1,0 +1,27 @@
+#pragma once
+// Isu: integral of the squared control signal, the paper's energy index (Section 6):
+//
+//   J = int_{t_start}^{t_stop} u^2 dt
+//
+// The paper does not say whether its u is the control before or after the +-12 V limiter; a
+// diagram can wire one Isu to each.
+//
+// Ports: input u; output J from the state only (performance_index.h).
+
+#include "blocks/sinks/performance_index.h"
+#include "core/block_registry.h"
+
+namespace blocksim {
+
+class Isu final : public PerformanceIndex {
+ public:
+  static constexpr int kControl = 0;  // input u
+
+  explicit Isu(const IndexWindow& window = {});
+  explicit Isu(const Parameters& parameters);
+  static BlockType Describe();
+
+  double Integrand(const Context& context) const override;
+};
+
+}  // namespace blocksim

@@ -1,0 +1,46 @@
+#include "blocks/adrc/adrc_law.h"
+
+#include <gtest/gtest.h>
+
+#include "core/block_harness.h"
+#include "tests/blocks/adrc/adrc_test_util.h"
+
+namespace blocksim {
+namespace {
+
+using testing::ExpectParameterError;
+using testing::Vec;
+
+double Control(const AdrcLaw& law, double u0, const Eigen::VectorXd& xhat) {
+  BlockHarness h(law);
+  h.SetInput(AdrcLaw::kFeedback, u0).SetInput(AdrcLaw::kEstimate, xhat);
+  return h.OutputValue(AdrcLaw::kControl);
+}
+
+// b0 = 2, u0 = 10, xhat3 = 6: printed 10 - 6 / 2 = 7; standard (10 - 6) / 2 = 2.
+TEST(AdrcLaw, PrintedAndStandardForms) {
+  const AdrcLaw printed(AdrcLawSettings{.b0 = 2});
+  const AdrcLaw standard(AdrcLawSettings{.b0 = 2, .form = "standard"});
+  EXPECT_DOUBLE_EQ(Control(printed, 10, Vec({100, 200, 6})), 7);
+  EXPECT_DOUBLE_EQ(Control(standard, 10, Vec({100, 200, 6})), 2);
+  EXPECT_DOUBLE_EQ(Control(printed, 10, Vec({100, 200, -6})), 13);
+}
+
+// Order 3: the disturbance estimate is the fourth element.
+TEST(AdrcLaw, UsesTheLastElement) {
+  const AdrcLaw law(AdrcLawSettings{.order = 3, .b0 = 4});
+  EXPECT_EQ(law.input_port(AdrcLaw::kEstimate).width, 4);
+  EXPECT_DOUBLE_EQ(Control(law, 1, Vec({9, 9, 9, 8})), 1 - 8.0 / 4);
+  EXPECT_TRUE(law.output_port(0).feedthrough.DependsOn(AdrcLaw::kFeedback));
+  EXPECT_TRUE(law.output_port(0).feedthrough.DependsOn(AdrcLaw::kEstimate));
+}
+
+TEST(AdrcLaw, ParameterErrors) {
+  ExpectParameterError([] { AdrcLaw(AdrcLawSettings{.b0 = 0}); }, "b0");
+  ExpectParameterError([] { AdrcLaw(AdrcLawSettings{.order = 0}); }, "order");
+  ExpectParameterError([] { AdrcLaw(AdrcLawSettings{.form = "textbook"}); }, "form");
+  ExpectParameterError([] { AdrcLaw(Parameters{{"form", 1.0}}); }, "form");
+}
+
+}  // namespace
+}  // namespace blocksim

@@ -1,0 +1,15 @@
+# The command line: most tests drive RunBlocksim in-process; binary_test.cc runs the installed
+# shape of the program (the blocksim executable) for exit codes and output streams.
+blocksim_test(NAME cli_tests
+  SOURCES
+    binary_test.cc
+    block_docs_test.cc
+    cli_test.cc
+    csv_reader_test.cc
+    metrics_test.cc
+    plot_test.cc
+    progress_bar_test.cc
+    run_test.cc
+  DEPS blocksim_app PNG::PNG)
+target_compile_definitions(cli_tests PRIVATE BLOCKSIM_EXE="$<TARGET_FILE:blocksim>")
+add_dependencies(cli_tests blocksim)

@@ -1,0 +1,32 @@
+// The paper's noisy two-loop run (every ADRC block, the limiter, Coulomb friction with its zero
+// crossings, sampled noise, the output grid) allocates nothing once set up.
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+
+#include "blocks/standard_blocks.h"
+#include "core/loader/diagram_loader.h"
+#include "core/simulator.h"
+#include "tests/core/allocation_counter.h"
+
+namespace blocksim {
+namespace {
+
+TEST(PaperAllocations, NoneDuringTheNoisyDisturbanceRun) {
+  const char* root = std::getenv("BLOCKSIM_SOURCE_DIR");
+  LoadedDiagram loaded =
+      LoadDiagram(std::string(root ? root : ".") + "/diagrams/paper/fig5_noise.xml",
+                  StandardBlocks());
+  loaded.config.stop = 6.0;  // past the load step at 5 s
+  CompiledModel model = CompileLoaded(loaded);
+  Simulator simulator(model, loaded.config, loaded.logs);
+  const long before = testing::AllocationCount();
+  const RunStats stats = simulator.Run();
+  EXPECT_EQ(testing::AllocationCount() - before, 0);
+  EXPECT_GT(stats.events, 0);
+  EXPECT_EQ(simulator.log().rows(), 6001u);
+}
+
+}  // namespace
+}  // namespace blocksim
