@@ -6,4 +6,7 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh
 ./build/apps/blocksim run diagrams/paper/*.xml -o out
 ./build/apps/blocksim report diagrams/paper/paper_values.json -o out
+# The figures docs/reproduction.md shows are these, regenerated.
+mkdir -p docs/figures
+cp out/*/*.png docs/figures/
 echo "Figures, signals, metrics and the report are in out/ (see out/report.md)."

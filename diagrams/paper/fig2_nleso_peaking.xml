@@ -52,6 +52,7 @@
     <axes row="1" col="0" title="(c) generalized disturbance x3 and its estimate" xlabel="t [s]" ylabel="rad/s^3">
       <line signal="x3" label="x3"/>
       <line signal="xhat3" label="xhat3" dash="dashed"/>
+      <inset xlim="0 0.5" ylim="-22 5" corner="lower right"/>
     </axes>
     <axes row="1" col="1" title="(d) control signal" xlabel="t [s]" ylabel="V">
       <line signal="u" label="u (before the limiter)"/>

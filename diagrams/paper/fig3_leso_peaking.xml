@@ -42,21 +42,22 @@
     <axes row="0" col="0" title="(a) speed x1 = y and its estimate" xlabel="t [s]" ylabel="rad/s">
       <line signal="y" label="x1 (y)"/>
       <line signal="xhat1" label="xhat1" dash="dashed"/>
-      <inset xlim="0 0.25" ylim="-0.1 0.6" corner="best"/>
+      <inset xlim="0 0.25" ylim="-0.15 0.6" corner="best"/>
     </axes>
     <axes row="0" col="1" title="(b) acceleration x2 and its estimate" xlabel="t [s]" ylabel="rad/s^2">
       <line signal="x2" label="x2"/>
       <line signal="xhat2" label="xhat2" dash="dashed"/>
-      <inset xlim="0 0.25" ylim="-4 4" corner="upper right"/>
+      <inset xlim="0 0.25" ylim="-15 3" corner="lower right"/>
     </axes>
     <axes row="1" col="0" title="(c) generalized disturbance x3 and its estimate" xlabel="t [s]" ylabel="rad/s^3">
       <line signal="x3" label="x3"/>
       <line signal="xhat3" label="xhat3" dash="dashed"/>
+      <inset xlim="0 0.25" ylim="-150 50" corner="lower right"/>
     </axes>
     <axes row="1" col="1" title="(d) control signal" xlabel="t [s]" ylabel="V">
       <line signal="u" label="u (before the limiter)"/>
       <line signal="v" label="v (after the limiter)" dash="dashed"/>
-      <inset xlim="0 0.25" ylim="-2 18" corner="upper right"/>
+      <inset xlim="0 0.25" ylim="-25 90" corner="upper right"/>
     </axes>
   </figure>
 </diagram>

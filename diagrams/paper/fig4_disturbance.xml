@@ -65,7 +65,7 @@
       <line signal="r" label="reference" color="#7f7f7f" dash="dotted"/>
       <line signal="y_leso" label="EADRC-LESO"/>
       <line signal="y_nleso" label="EADRC-NLESO"/>
-      <inset xlim="4.9 6.5" ylim="0.9 1.02" corner="lower right"/>
+      <inset xlim="4.9 6.5" ylim="0.9 1.03" corner="lower right"/>
     </axes>
     <axes row="1" col="0" title="(b) control signal before the limiter" xlabel="t [s]" ylabel="V">
       <line signal="u_leso" label="EADRC-LESO"/>

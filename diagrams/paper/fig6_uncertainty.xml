@@ -89,7 +89,7 @@
       <line signal="r" label="reference" color="#7f7f7f" dash="dotted"/>
       <line signal="y_nleso" label="nominal plant"/>
       <line signal="y_nleso_perturbed" label="perturbed plant" dash="dashed"/>
-      <inset xlim="0 1.5" ylim="0 1.1" corner="lower right"/>
+      <inset xlim="0.8 3" ylim="0.9 1.01" corner="lower right"/>
     </axes>
   </figure>
 </diagram>

@@ -49,5 +49,15 @@ TEST(PaperNumbers, LesoControlOvershootAfterTheLoadStepWithinFivePercent) {
   EXPECT_LT(RelativeDifference(run.Max("u_leso", 5.0, 10.0), 9.3), 0.05);
 }
 
+// The indices are properties of the model, not of the step: halving rk4's step moves each ITAE
+// by less than 0.1 %.
+TEST(PaperNumbers, ItaeHasConvergedInTheStepSize) {
+  const auto& run = RunPaperDiagram("fig4_disturbance");
+  const auto halved = testing::RunPaperDiagramWithStep("fig4_disturbance", 5e-5);
+  for (const char* index : {"itae_nleso", "itae_leso"}) {
+    EXPECT_LT(RelativeDifference(halved.indices.at(index), run.indices.at(index)), 1e-3) << index;
+  }
+}
+
 }  // namespace
 }  // namespace blocksim

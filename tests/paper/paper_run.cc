@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <optional>
 
 #include "blocks/standard_blocks.h"
 #include "core/loader/diagram_loader.h"
@@ -16,8 +17,9 @@ std::string DiagramPath(const std::string& name) {
   return std::string(root ? root : ".") + "/diagrams/paper/" + name + ".xml";
 }
 
-PaperRun Run(const std::string& name) {
+PaperRun Run(const std::string& name, std::optional<double> step = std::nullopt) {
   LoadedDiagram loaded = LoadDiagram(DiagramPath(name), StandardBlocks());
+  if (step) loaded.config.step = *step;
   CompiledModel model = CompileLoaded(loaded);
   Simulator simulator(model, loaded.config, loaded.logs);
   simulator.Run();
@@ -78,5 +80,7 @@ const PaperRun& RunPaperDiagram(const std::string& name) {
   if (it == runs.end()) it = runs.emplace(name, Run(name)).first;
   return it->second;
 }
+
+PaperRun RunPaperDiagramWithStep(const std::string& name, double step) { return Run(name, step); }
 
 }  // namespace blocksim::testing

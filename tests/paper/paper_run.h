@@ -26,4 +26,7 @@ struct PaperRun {
 // Each diagram runs once per test binary; later calls return the same run.
 const PaperRun& RunPaperDiagram(const std::string& name);
 
+// A fresh run of the diagram with its step size replaced.
+PaperRun RunPaperDiagramWithStep(const std::string& name, double step);
+
 }  // namespace blocksim::testing
