@@ -18,43 +18,58 @@ namespace {
 namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
 
-template <class OdeintStepper>
-class FixedStepper final : public Simulator::Stepper {
+// Steppers without an interpolant: the state inside the last step is a fresh sub-step of the
+// plain method from the step's start, as accurate as a step of that size.
+template <class PlainStepper>
+class SubSteppingStepper : public Simulator::Stepper {
  public:
-  FixedStepper(ModelSystem system, double start, double step)
-      : system_(system), start_(start), step_(step) {}
-
   void Reset(double time, const State& state) override {
     t1_ = time;
     x1_ = state;
     x0_ = state;
-    stepper_.adjust_size(state);
-  }
-
-  double Step(double limit) override {
-    t0_ = t1_;
-    x0_ = x1_;
-    // The next grid point; a sliver left by an event just before a grid point joins the step.
-    const double k = std::floor((t0_ - start_) / step_ + 1e-6);
-    const double end = std::min(start_ + (k + 1) * step_, limit);
-    stepper_.do_step(system_, x0_, t0_, x1_, end - t0_);
-    t1_ = end;
-    return t1_;
+    plain_.adjust_size(state);
   }
 
   const State& state() const override { return x1_; }
 
   void StateAt(double time, State& state) override {
-    stepper_.do_step(system_, x0_, t0_, state, time - t0_);
+    plain_.do_step(system_, x0_, t0_, state, time - t0_);
+  }
+
+ protected:
+  explicit SubSteppingStepper(ModelSystem system) : system_(system) {}
+
+  // The next step starts where the last one ended.
+  void BeginStep() {
+    t0_ = t1_;
+    x0_ = x1_;
+  }
+
+  ModelSystem system_;
+  PlainStepper plain_;
+  double t0_ = 0, t1_ = 0;
+  State x0_, x1_;
+};
+
+template <class PlainStepper>
+class FixedStepper final : public SubSteppingStepper<PlainStepper> {
+ public:
+  FixedStepper(ModelSystem system, double start, double step)
+      : SubSteppingStepper<PlainStepper>(system), start_(start), step_(step) {}
+
+  double Step(double limit) override {
+    this->BeginStep();
+    // The next grid point; a sliver left by an event just before a grid point joins the step.
+    const double k = std::floor((this->t0_ - start_) / step_ + 1e-6);
+    const double end = std::min(start_ + (k + 1) * step_, limit);
+    this->plain_.do_step(this->system_, this->x0_, this->t0_, this->x1_, end - this->t0_);
+    this->t1_ = end;
+    return end;
   }
 
  private:
-  ModelSystem system_;
-  OdeintStepper stepper_;
   double start_;
   double step_;
-  double t0_ = 0, t1_ = 0;
-  State x0_, x1_;
 };
 
 class Dopri5Stepper final : public Simulator::Stepper {
@@ -113,24 +128,18 @@ class Dopri5Stepper final : public Simulator::Stepper {
   bool warmed_up_ = false;
 };
 
-class CashKarpStepper final : public Simulator::Stepper {
+using CashKarp54 = odeint::runge_kutta_cash_karp54<State>;
+
+class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
  public:
   CashKarpStepper(ModelSystem system, const SimulatorConfig& config)
-      : system_(system),
+      : SubSteppingStepper(system),
         controlled_(odeint::make_controlled(config.atol, config.rtol, config.max_step,
-                                            odeint::runge_kutta_cash_karp54<State>())),
+                                            CashKarp54())),
         next_step_(config.step) {}
 
-  void Reset(double time, const State& state) override {
-    t1_ = time;
-    x1_ = state;
-    x0_ = state;
-    plain_.adjust_size(state);
-  }
-
   double Step(double limit) override {
-    t0_ = t1_;
-    x0_ = x1_;
+    BeginStep();
     const bool capped = t0_ + next_step_ > limit;
     double step = capped ? limit - t0_ : next_step_;
     double time = t0_;
@@ -144,19 +153,9 @@ class CashKarpStepper final : public Simulator::Stepper {
     return t1_;
   }
 
-  const State& state() const override { return x1_; }
-
-  void StateAt(double time, State& state) override {
-    plain_.do_step(system_, x0_, t0_, state, time - t0_);
-  }
-
  private:
-  ModelSystem system_;
-  odeint::result_of::make_controlled<odeint::runge_kutta_cash_karp54<State>>::type controlled_;
-  odeint::runge_kutta_cash_karp54<State> plain_;
+  odeint::result_of::make_controlled<CashKarp54>::type controlled_;
   double next_step_;
-  double t0_ = 0, t1_ = 0;
-  State x0_, x1_;
 };
 
 }  // namespace

@@ -1,6 +1,6 @@
 #include "blocks/adrc/extended_state_observer.h"
 
-#include "blocks/adrc/parameter_rules.h"
+#include "blocks/parameter_rules.h"
 
 namespace blocksim {
 

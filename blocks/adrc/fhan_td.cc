@@ -1,7 +1,7 @@
 #include "blocks/adrc/fhan_td.h"
 
 #include "blocks/adrc/fhan.h"
-#include "blocks/adrc/parameter_rules.h"
+#include "blocks/parameter_rules.h"
 
 namespace blocksim {
 namespace {

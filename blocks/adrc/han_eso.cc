@@ -4,7 +4,7 @@
 
 #include "blocks/adrc/fal.h"
 #include "blocks/adrc/leso.h"
-#include "blocks/adrc/parameter_rules.h"
+#include "blocks/parameter_rules.h"
 
 namespace blocksim {
 namespace {

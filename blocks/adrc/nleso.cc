@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "blocks/adrc/fal.h"
-#include "blocks/adrc/parameter_rules.h"
+#include "blocks/parameter_rules.h"
 
 namespace blocksim {
 namespace {

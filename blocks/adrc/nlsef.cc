@@ -1,7 +1,7 @@
 #include "blocks/adrc/nlsef.h"
 
 #include "blocks/adrc/fal.h"
-#include "blocks/adrc/parameter_rules.h"
+#include "blocks/parameter_rules.h"
 
 namespace blocksim {
 namespace {

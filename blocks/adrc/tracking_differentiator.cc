@@ -1,6 +1,6 @@
 #include "blocks/adrc/tracking_differentiator.h"
 
-#include "blocks/adrc/parameter_rules.h"
+#include "blocks/parameter_rules.h"
 
 namespace blocksim {
 

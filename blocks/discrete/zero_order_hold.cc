@@ -1,6 +1,6 @@
 #include "blocks/discrete/zero_order_hold.h"
 
-#include "blocks/math/parameter_checks.h"
+#include "blocks/parameter_checks.h"
 
 namespace blocksim {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "blocks/math/parameter_checks.h"
+#include "blocks/parameter_checks.h"
 
 namespace blocksim {
 namespace {

@@ -1,6 +1,6 @@
 #include "blocks/nonlinear/saturation.h"
 
-#include "blocks/math/parameter_checks.h"
+#include "blocks/parameter_checks.h"
 #include "core/numbers.h"
 
 namespace blocksim {

@@ -1,6 +1,6 @@
 #include "blocks/nonlinear/sign.h"
 
-#include "blocks/math/parameter_checks.h"
+#include "blocks/parameter_checks.h"
 
 namespace blocksim {
 namespace {

@@ -1,6 +1,6 @@
 #include "blocks/plants/pmdc_constants.h"
 
-#include "blocks/adrc/parameter_rules.h"
+#include "blocks/parameter_rules.h"
 
 namespace blocksim {
 

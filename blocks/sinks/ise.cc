@@ -1,6 +1,6 @@
 #include "blocks/sinks/ise.h"
 
-#include "blocks/adrc/parameter_rules.h"
+#include "blocks/parameter_rules.h"
 
 namespace blocksim {
 namespace {

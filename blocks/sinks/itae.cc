@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "blocks/adrc/parameter_rules.h"
+#include "blocks/parameter_rules.h"
 
 namespace blocksim {
 namespace {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <random>
 
-#include "blocks/math/parameter_checks.h"
+#include "blocks/parameter_checks.h"
 #include "core/numbers.h"
 
 namespace blocksim {

@@ -1,5 +1,6 @@
 #pragma once
-// Parameter rules and conversions shared by the primitive blocks' constructors. A broken rule
+// Parameter checks and conversions shared by the blocks' constructors (range rules bound to a
+// block type are in parameter_rules.h). A broken rule
 // throws ParameterError whose message reads "parameter '<name>' of <type> <rule>, got <value>",
 // the shape the registry uses for unknown or mistyped parameters.
 

@@ -1,4 +1,4 @@
-#include "blocks/math/parameter_checks.h"
+#include "blocks/parameter_checks.h"
 
 #include <cmath>
 

@@ -1,8 +1,8 @@
-#include "blocks/adrc/parameter_rules.h"
+#include "blocks/parameter_rules.h"
 
 #include <cmath>
 
-#include "core/errors.h"
+#include "blocks/parameter_checks.h"
 #include "core/numbers.h"
 
 namespace blocksim {
@@ -58,8 +58,7 @@ void ParameterRules::Size(const std::string& name, std::size_t actual, std::size
 }
 
 void ParameterRules::Fail(const std::string& name, const std::string& rule) const {
-  throw ParameterError(name,
-                       "parameter '" + name + "' of " + std::string(block_type_) + " " + rule);
+  FailParameter(block_type_, name, rule);
 }
 
 }  // namespace blocksim

@@ -1,5 +1,7 @@
 #pragma once
-// Range rules for the parameters of the ADRC library's blocks (plants, controllers, indices).
+// Range rules for block parameters, bound to one block type (used by the plants, the ADRC
+// blocks and the indices); the shape checks of ports, sample times and lists, and the failure
+// message they share, are in parameter_checks.h.
 // A broken rule throws ParameterError naming the block type, the parameter, the rule and the
 // value, so that every block reports bad input the same way.
 
