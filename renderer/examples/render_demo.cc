@@ -52,15 +52,15 @@ int main(int argc, char** argv) {
                 .height = 1200,
                 .rows = 2,
                 .cols = 2,
-                .title = "ADRC of a PMDC motor: NLESO against LESO"};
+                .title = "Renderer demo: synthetic signals"};
 
   const std::vector<double> t = Linspace(0, 2, 2001);
   Axes& steps = figure.axes.emplace_back();
-  steps.title = "Step response";
+  steps.title = "Two damped step responses";
   steps.x_label = "time (s)";
   steps.y_label = "speed (rad/s)";
-  steps.series.push_back({.x = t, .y = StepResponse(t, 12, 0.7), .label = "NLESO"});
-  steps.series.push_back({.x = t, .y = StepResponse(t, 9, 0.35), .label = "LESO"});
+  steps.series.push_back({.x = t, .y = StepResponse(t, 12, 0.7), .label = "fast, well damped"});
+  steps.series.push_back({.x = t, .y = StepResponse(t, 9, 0.35), .label = "slow, lightly damped"});
   steps.series.push_back({.x = {0, 2},
                           .y = {1, 1},
                           .label = "reference",
@@ -79,10 +79,10 @@ int main(int argc, char** argv) {
   for (double& v : speed) v *= 139.6 / -deepest;
   Axes& peak = figure.axes.emplace_back();
   peak.col = 1;
-  peak.title = "Load disturbance at t = 5 s";
+  peak.title = "A sharp dip at t = 5 s";
   peak.x_label = "time (s)";
   peak.y_label = "speed error (rad/s)";
-  peak.series.push_back({.x = long_t, .y = speed, .label = "LESO", .color = "tab:orange"});
+  peak.series.push_back({.x = long_t, .y = speed, .label = "signal", .color = "tab:orange"});
   peak.insets.push_back(Inset{.x0 = 4.98, .x1 = 5.08, .y0 = -150, .y1 = 10});
 
   std::uint64_t state = 42;
@@ -90,7 +90,7 @@ int main(int argc, char** argv) {
   for (double ti : long_t) control.push_back(2 * std::tanh(3 * ti) + 0.3 * Noise(state));
   Axes& u = figure.axes.emplace_back();
   u.row = 1;
-  u.title = "Control signal with measurement noise";
+  u.title = "A noisy signal, 1e5 samples";
   u.x_label = "time (s)";
   u.y_label = "voltage (V)";
   u.series.push_back({.x = long_t, .y = control, .label = "u", .width = 1.0});
@@ -100,7 +100,7 @@ int main(int argc, char** argv) {
   Axes& err = figure.axes.emplace_back();
   err.row = 1;
   err.col = 1;
-  err.title = "Observer error";
+  err.title = "Micro-scale values and dash styles";
   err.x_label = "time (s)";
   err.y_label = "error (rad)";
   err.series.push_back({.x = t, .y = small, .label = "dotted", .dash = DashStyle::kDotted});
