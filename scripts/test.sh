@@ -11,4 +11,4 @@ trap 'rm -rf "$prefix"' EXIT
 cmake --install build --prefix "$prefix/install" > /dev/null
 cmake -S examples/embed -B "$prefix/embed" -G Ninja -DCMAKE_PREFIX_PATH="$prefix/install"
 cmake --build "$prefix/embed" -j2
-"$prefix/embed/embed_fig4"
+"$prefix/embed/fig4_embed"
