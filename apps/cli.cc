@@ -1,7 +1,6 @@
 #include "apps/cli.h"
 
 #include <CLI/CLI.hpp>
-#include <charconv>
 #include <cstdint>
 #include <exception>
 
@@ -11,6 +10,7 @@
 #include "apps/run_command.h"
 #include "apps/validate_command.h"
 #include "apps/version.h"
+#include "core/loader/seed.h"
 #include "core/simulator_config.h"
 
 namespace blocksim {
@@ -30,12 +30,7 @@ const CLI::Validator kAssignment(
 // --seed N: CLI11 alone would wrap "-3" and overflowing numbers into the unsigned range.
 const CLI::Validator kSeed(
     [](std::string& text) -> std::string {
-      std::uint64_t seed = 0;
-      const auto result = std::from_chars(text.data(), text.data() + text.size(), seed);
-      if (text.empty() || result.ec != std::errc{} || result.ptr != text.data() + text.size()) {
-        return "expected a whole number from 0 to 2^64-1, got '" + text + "'";
-      }
-      return "";
+      return ParseSeed(text) ? "" : "expected a whole number from 0 to 2^64-1, got '" + text + "'";
     },
     "");
 

@@ -3,15 +3,10 @@
 #include <algorithm>
 
 #include "core/errors.h"
+#include "core/join_names.h"
 
 namespace blocksim {
 namespace {
-
-std::string Join(const std::vector<std::string>& names) {
-  std::string joined;
-  for (const std::string& name : names) joined += (joined.empty() ? "" : ", ") + name;
-  return joined.empty() ? "none" : joined;
-}
 
 renderer::AxisRange Range(const std::optional<std::pair<double, double>>& limits) {
   renderer::AxisRange range;
@@ -86,7 +81,7 @@ void CheckFigureSignals(const std::vector<FigureSpec>& figures,
       for (const FigureLineSpec& line : axes.lines) {
         if (std::find(columns.begin(), columns.end(), line.signal) == columns.end()) {
           throw Error(line.origin, "no signal named '" + line.signal +
-                                       "' to plot (available: " + Join(columns) + ")");
+                                       "' to plot (available: " + JoinNames(columns) + ")");
         }
       }
     }

@@ -10,8 +10,8 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-Json RunFacts(const SimulatorConfig& config, const Simulator& simulator,
-              const RunOutcome& outcome) {
+Json RunFacts(const Simulator& simulator, const RunOutcome& outcome) {
+  const SimulatorConfig& config = simulator.config();
   Json run;
   run["solver"] = config.solver;
   run["start"] = config.start;
@@ -93,7 +93,7 @@ Json MetricsJson(const LoadedDiagram& loaded, const CompiledModel& model,
   metrics["file"] = loaded.path;
   metrics["blocksim_version"] = kBlocksimVersion;
   metrics["seed"] = loaded.seed;
-  metrics["run"] = RunFacts(simulator.config(), simulator, outcome);
+  metrics["run"] = RunFacts(simulator, outcome);
   metrics["indices"] = Indices(model, simulator, registry);
   Json signals = Json::object();
   const SignalLog& log = simulator.log();

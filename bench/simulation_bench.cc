@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <boost/numeric/odeint.hpp>
+#include <string>
 #include <vector>
 
 #include "blocks/standard_blocks.h"
@@ -20,7 +21,8 @@ constexpr double kStop = 10.0;
 constexpr double kStep = 1e-4;
 
 void BM_PaperFigure4Run(benchmark::State& state) {
-  const std::string path = std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/paper/fig4_disturbance.xml";
+  const std::string path =
+      std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/paper/fig4_disturbance.xml";
   for (auto _ : state) {
     state.PauseTiming();
     LoadedDiagram loaded = LoadDiagram(path, StandardBlocks());
@@ -43,9 +45,9 @@ void BM_OscillatorEngine(benchmark::State& state) {
     d.Connect("x.y", "minus.u");
     d.Connect("minus.y", "v.u");
     CompiledModel model = CompiledModel::Compile(std::move(d));
-    Simulator simulator(model, SimulatorConfig{.solver = "rk4", .stop = kStop, .step = kStep,
-                                               .output_step = 1e-3},
-                        {{"x.y", -1, "x"}});
+    Simulator simulator(
+        model, SimulatorConfig{.solver = "rk4", .stop = kStop, .step = kStep, .output_step = 1e-3},
+        {{"x.y", -1, "x"}});
     state.ResumeTiming();
     benchmark::DoNotOptimize(simulator.Run());
   }

@@ -1,7 +1,10 @@
 #include "core/block_registry.h"
 
 #include <algorithm>
-#include <cmath>
+#include <cctype>
+#include <tuple>
+
+#include "core/join_names.h"
 
 namespace blocksim {
 namespace {
@@ -14,7 +17,8 @@ size_t EditDistance(const std::string& a, const std::string& b) {
     row[0] = i;
     for (size_t j = 1; j <= b.size(); ++j) {
       const size_t above = row[j];
-      const bool same = std::tolower(a[i - 1]) == std::tolower(b[j - 1]);
+      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
+                        std::tolower(static_cast<unsigned char>(b[j - 1]));
       row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
       diagonal = above;
     }
@@ -79,10 +83,8 @@ Parameters BlockRegistry::Complete(const BlockType& type, const Parameters& give
     const auto spec = std::find_if(type.parameters.begin(), type.parameters.end(),
                                    [&](const ParameterSpec& s) { return s.name == name; });
     if (spec == type.parameters.end()) {
-      std::string known;
-      for (const ParameterSpec& s : type.parameters) known += (known.empty() ? "" : ", ") + s.name;
       throw ParameterError(name, type.name + " has no parameter '" + name + "' (its parameters: " +
-                                     (known.empty() ? "none" : known) + ")");
+                                     JoinNames(type.parameters, &ParameterSpec::name) + ")");
     }
     if (!FitsKind(value, spec->kind)) {
       throw ParameterError(name, "parameter '" + name + "' of " + type.name + " must be a " +

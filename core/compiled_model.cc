@@ -84,17 +84,6 @@ std::string CompiledModel::DescribeContinuousState(int index) const {
   return "state " + std::to_string(index);
 }
 
-std::string CompiledModel::DescribeDiscreteState(int index) const {
-  for (const Leaf& leaf : leaves_) {
-    const int local = index - leaf.slots.discrete_offset;
-    if (local >= 0 && local < leaf.slots.discrete_size) {
-      return "block '" + leaf.name + "' discrete state '" +
-             leaf.block->discrete_state_names()[local] + "'";
-    }
-  }
-  return "discrete state " + std::to_string(index);
-}
-
 std::string CompiledModel::DescribeSignal(int offset) const {
   for (const Leaf& leaf : leaves_) {
     for (int port = 0; port < leaf.block->num_outputs(); ++port) {
@@ -110,16 +99,6 @@ std::string CompiledModel::DescribeSignal(int offset) const {
     }
   }
   return "signal " + std::to_string(offset);
-}
-
-std::string CompiledModel::DescribeZeroCrossing(int index) const {
-  for (const Leaf& leaf : leaves_) {
-    const int local = index - leaf.slots.mode_offset;
-    if (local >= 0 && local < leaf.block->num_zero_crossings()) {
-      return "block '" + leaf.name + "' zero crossing " + std::to_string(local);
-    }
-  }
-  return "zero crossing " + std::to_string(index);
 }
 
 void CompiledModel::EvaluateOutputs() {

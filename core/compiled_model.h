@@ -49,11 +49,9 @@ class CompiledModel {
   // signal that drives it. Throws CompileError for an unknown reference.
   SignalSlot FindSignal(const std::string& reference) const;
 
-  // "ctrl/eso state xhat2" for continuous state element `index`; likewise discrete and signals.
+  // "block 'ctrl/eso' state 'xhat2'" for continuous state element `index`; likewise signals.
   std::string DescribeContinuousState(int index) const;
-  std::string DescribeDiscreteState(int index) const;
   std::string DescribeSignal(int offset) const;
-  std::string DescribeZeroCrossing(int index) const;
 
   // --- Evaluation, used by the simulator; none of these allocates. ---
   EvaluationBuffers& buffers() { return *buffers_; }

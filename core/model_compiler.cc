@@ -8,6 +8,7 @@
 
 #include "core/compiled_model.h"
 #include "core/errors.h"
+#include "core/join_names.h"
 
 namespace blocksim {
 namespace {
@@ -48,9 +49,7 @@ std::string PortList(const Block& block, bool outputs) {
 }
 
 std::string BoundaryList(const std::vector<Diagram::Boundary>& ports) {
-  std::string list;
-  for (size_t i = 0; i < ports.size(); ++i) list += (i ? ", " : "") + ports[i].name;
-  return list.empty() ? "none" : list;
+  return JoinNames(ports, &Diagram::Boundary::name);
 }
 
 }  // namespace
@@ -176,13 +175,13 @@ class ModelCompiler {
                                     ") has no input '" + port + "' (its inputs: " +
                                     PortList(block, false) + ")");
       }
-      auto& drivers = input_drivers_[{it->second, index}];
-      if (!drivers.empty()) {
+      const auto [existing, inserted] =
+          input_drivers_.try_emplace({it->second, index}, std::move(driver));
+      if (!inserted) {
         Fail(connection.origin, "input '" + full_name + "." + port + "' is fed twice: by '" +
-                                    drivers.front().text + "' (" + drivers.front().origin.where +
+                                    existing->second.text + "' (" + existing->second.origin.where +
                                     ") and by '" + connection.from + "'");
       }
-      drivers.push_back(std::move(driver));
       return;
     }
     if (const Diagram* subsystem = SubsystemAt(full_name)) {
@@ -249,7 +248,7 @@ class ModelCompiler {
           Fail(leaf.origin, "input '" + consumer + "' of block '" + leaf.name + "' (" +
                                 block.type() + ") is not connected");
         }
-        const Driver& driver = it->second.front();
+        const Driver& driver = it->second;
         const LeafOutput source = Follow(driver, consumer);
         const CompiledModel::Leaf& from = model_.leaves_[source.leaf];
         const OutputPort& output = from.block->output_port(source.port);
@@ -332,8 +331,6 @@ class ModelCompiler {
     // Depth-first post-order, iterative so deep chains cannot overflow the stack.
     enum Mark { kNew, kOpen, kDone };
     std::vector<Mark> mark(nodes, kNew);
-    std::vector<int> parent_edge_from(nodes, -1);
-    std::vector<const Edge*> parent_edge(nodes, nullptr);
     std::vector<int> post_order;
     for (int root = 0; root < nodes; ++root) {
       if (mark[root] != kNew) continue;
@@ -385,9 +382,7 @@ class ModelCompiler {
       const Edge& edge = node == from ? closing : edges[node][stack[i].second - 1];
       cycle += " -> " + input_name(edge.leaf, edge.input) + " -> " + output_name(edge.to);
     }
-    const auto [leaf, port] = node_port[closing.to];
-    (void)port;
-    Fail(model_.leaves_[leaf].origin, "algebraic loop: " + cycle);
+    Fail(model_.leaves_[node_port[closing.to].first].origin, "algebraic loop: " + cycle);
   }
 
   void ResolveAliases() {
@@ -405,7 +400,7 @@ class ModelCompiler {
   std::map<std::string, Origin> subsystem_origin_;
   std::vector<std::pair<std::string, std::pair<const Diagram*, Diagram::Connection>>>
       pending_connections_;
-  std::map<std::pair<int, int>, std::vector<Driver>> input_drivers_;
+  std::map<std::pair<int, int>, Driver> input_drivers_;  // (leaf, input) -> its one driver
   std::map<BoundaryKey, Driver> boundary_drivers_;
   struct Source {
     int leaf;

@@ -194,7 +194,8 @@ void Simulator::ReportUnderflow(double time, double step) {
   int fastest = -1;
   double largest = -1;
   for (size_t i = 0; i < state_.size(); ++i) {
-    const double scaled = std::abs(scratch_[i]) / (config_.atol + config_.rtol * std::abs(state_[i]));
+    const double scaled =
+        std::abs(scratch_[i]) / (config_.atol + config_.rtol * std::abs(state_[i]));
     if (std::isnan(scaled) || scaled > largest) {
       largest = std::isnan(scaled) ? kNever : scaled;
       fastest = static_cast<int>(i);

@@ -1,7 +1,5 @@
 #include "core/simulator_config.h"
 
-#include <algorithm>
-
 namespace blocksim {
 
 const std::vector<std::string>& SolverNames() {

@@ -30,12 +30,11 @@ class Rosenbrock4Stepper final : public Simulator::Stepper {
         next_step_(config.step) {}
 
   void Reset(double time, const State& state) override {
-    Vector x(state.size());
-    std::copy(state.begin(), state.end(), x.begin());
     functions_.Resize(state.size());
     interpolated_.resize(state.size());
+    std::copy(state.begin(), state.end(), interpolated_.begin());
     current_ = state;
-    dense_.initialize(x, time, next_step_);
+    dense_.initialize(interpolated_, time, next_step_);
   }
 
   double Step(double limit) override {

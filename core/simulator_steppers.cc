@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "core/errors.h"
+#include "core/join_names.h"
 #include "core/simulator_stepper.h"
 
 namespace blocksim {
@@ -99,14 +100,12 @@ class Dopri5Stepper final : public Simulator::Stepper {
   double Step(double limit) override {
     const double time = dense_.current_time();
     double step = dense_.current_time_step();
+    next_step_ = step;
     if (time + step > limit) {
-      // Land on the limit; remember the natural step for after it.
-      next_step_ = step;
+      // Land on the limit; next_step_ keeps the natural step for after it.
       scratch_ = dense_.current_state();
       dense_.initialize(scratch_, time, limit - time);
       step = limit - time;
-    } else {
-      next_step_ = step;
     }
     try {
       const auto [from, to] = dense_.do_step(system_);
@@ -177,9 +176,8 @@ std::unique_ptr<Simulator::Stepper> MakeStepper(const SimulatorConfig& config,
   if (config.solver == "dopri5") return std::make_unique<Dopri5Stepper>(system, config);
   if (config.solver == "cash_karp54") return std::make_unique<CashKarpStepper>(system, config);
   if (config.solver == "rosenbrock4") return MakeRosenbrock4Stepper(config, system);
-  std::string names;
-  for (const std::string& name : SolverNames()) names += (names.empty() ? "" : ", ") + name;
-  throw Error({}, "unknown solver '" + config.solver + "' (solvers: " + names + ")");
+  throw Error({},
+              "unknown solver '" + config.solver + "' (solvers: " + JoinNames(SolverNames()) + ")");
 }
 
 }  // namespace blocksim

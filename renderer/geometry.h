@@ -25,6 +25,8 @@ struct Rect {
     return p.x >= left && p.x <= right && p.y >= top && p.y <= bottom;
   }
   Rect Inflated(double d) const { return {left - d, top - d, right + d, bottom + d}; }
+
+  friend bool operator==(const Rect&, const Rect&) = default;
 };
 
 using Polyline = std::vector<Point>;

@@ -4,6 +4,7 @@
 // GL/osmesa.h includes GL/gl.h.
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -34,6 +35,14 @@ std::vector<CoverageVertex> PathTriangles(const std::vector<Polyline>& lines,
     }
   }
   return triangles;
+}
+
+// The corners of `rect` for GL_QUADS, clockwise on screen from the top left.
+std::array<float, 8> QuadCorners(const Rect& rect) {
+  return {static_cast<float>(rect.left),  static_cast<float>(rect.top),
+          static_cast<float>(rect.right), static_cast<float>(rect.top),
+          static_cast<float>(rect.right), static_cast<float>(rect.bottom),
+          static_cast<float>(rect.left),  static_cast<float>(rect.bottom)};
 }
 
 // Rotates a top-down coverage bitmap a quarter turn counter-clockwise.
@@ -103,12 +112,9 @@ void GlCanvas::SetClip(const std::optional<Rect>& rect) {
 }
 
 void GlCanvas::FillQuad(const Rect& rect) {
-  const float v[] = {static_cast<float>(rect.left),  static_cast<float>(rect.top),
-                     static_cast<float>(rect.right), static_cast<float>(rect.top),
-                     static_cast<float>(rect.right), static_cast<float>(rect.bottom),
-                     static_cast<float>(rect.left),  static_cast<float>(rect.bottom)};
+  const std::array<float, 8> v = QuadCorners(rect);
   glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(2, GL_FLOAT, 0, v);
+  glVertexPointer(2, GL_FLOAT, 0, v.data());
   glDrawArrays(GL_QUADS, 0, 4);
   glDisableClientState(GL_VERTEX_ARRAY);
 }
@@ -193,14 +199,11 @@ void GlCanvas::DrawText(const TextItem& text, const Color& color) {
   glEnable(GL_TEXTURE_2D);
   glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, columns, rows, 0, GL_ALPHA, GL_UNSIGNED_BYTE, pixels);
   glColor4ub(color.r, color.g, color.b, color.a);
-  const float v[] = {static_cast<float>(quad.left),  static_cast<float>(quad.top),
-                     static_cast<float>(quad.right), static_cast<float>(quad.top),
-                     static_cast<float>(quad.right), static_cast<float>(quad.bottom),
-                     static_cast<float>(quad.left),  static_cast<float>(quad.bottom)};
+  const std::array<float, 8> v = QuadCorners(quad);
   const float uv[] = {0, 0, 1, 0, 1, 1, 0, 1};
   glEnableClientState(GL_VERTEX_ARRAY);
   glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-  glVertexPointer(2, GL_FLOAT, 0, v);
+  glVertexPointer(2, GL_FLOAT, 0, v.data());
   glTexCoordPointer(2, GL_FLOAT, 0, uv);
   glDrawArrays(GL_QUADS, 0, 4);
   glDisableClientState(GL_TEXTURE_COORD_ARRAY);

@@ -12,11 +12,6 @@ namespace {
 
 constexpr double kOverlapCost = 1e9;
 
-// Room that the inset's tick labels take around its plot, measured on a trial layout.
-struct Surround {
-  double left, top, right, bottom;
-};
-
 PanelLayout InsetPanel(const Inset& inset, const Rect& plot, const Theme& theme,
                        const TextMeasurer& measurer) {
   PanelLayout panel;
@@ -26,10 +21,10 @@ PanelLayout InsetPanel(const Inset& inset, const Rect& plot, const Theme& theme,
   return panel;
 }
 
-Surround SurroundOf(const PanelLayout& panel, const TextMeasurer& measurer, double pad) {
-  const Rect extent = Extent(panel, measurer);
-  return {panel.plot.left - extent.left + pad, panel.plot.top - extent.top + pad,
-          extent.right - panel.plot.right + pad, extent.bottom - panel.plot.bottom + pad};
+// Room that the inset's tick labels take around its plot, measured on a trial layout, plus `pad`.
+Margins SurroundOf(const PanelLayout& panel, const TextMeasurer& measurer, double pad) {
+  const Margins m = MarginsOf(panel, measurer);
+  return {m.left + pad, m.top + pad, m.right + pad, m.bottom + pad};
 }
 
 std::array<Point, 4> Corners(const Rect& r) {
@@ -94,7 +89,7 @@ std::vector<InsetLayout> LayoutInsets(const Axes& axes, const std::vector<LineSt
     const auto place = [&](InsetLocation corner, double scale) {
       const double w = scale * inset.width_fraction * main.plot.width();
       const double h = scale * inset.height_fraction * main.plot.height();
-      const Surround room =
+      const Margins room =
           SurroundOf(InsetPanel(inset, {0, 0, w, h}, theme, measurer), measurer, pad);
       const double outer_w = room.left + w + room.right;
       const double outer_h = room.top + h + room.bottom;

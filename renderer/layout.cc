@@ -15,14 +15,6 @@ struct Limits {
   double hi;
 };
 
-// Space that an axes' labels take outside its plot rectangle.
-struct Margins {
-  double left = 0;
-  double top = 0;
-  double right = 0;
-  double bottom = 0;
-};
-
 constexpr int kMaxLayoutPasses = 6;
 
 // The axis limits: fixed sides as given, free sides at the data extreme plus `margin` times the
@@ -123,14 +115,8 @@ PanelLayout MainPanel(const Axes& axes, Limits x, Limits y, const Rect& plot, co
   return panel;
 }
 
-Margins MarginsOf(const PanelLayout& panel, const TextMeasurer& measurer) {
-  const Rect extent = Extent(panel, measurer);
-  return {panel.plot.left - extent.left, panel.plot.top - extent.top,
-          extent.right - panel.plot.right, extent.bottom - panel.plot.bottom};
-}
-
-// Positions of plot edges along one direction of the grid: `before[i]` and `after[i]` are the
-// margins each axes needs before its first cell and after its last.
+// One axes along one direction of the grid: the cells it spans and the margins its labels need
+// before its first cell and after its last.
 struct Track {
   int first;
   int span;
@@ -230,9 +216,7 @@ FigureLayout LayoutFigure(const Figure& figure, const TextMeasurer& measurer) {
                     std::max(margins[a].bottom, needed.bottom)};
     }
     std::vector<Rect> next = GridPlots(figure, margins, area, theme.panel_gap);
-    settled = std::equal(next.begin(), next.end(), plots.begin(), [](auto& a, auto& b) {
-      return a.left == b.left && a.top == b.top && a.right == b.right && a.bottom == b.bottom;
-    });
+    settled = next == plots;
     plots = std::move(next);
   }
   if (!settled) lay_out_panels();

@@ -25,6 +25,24 @@ Rect Place(const Rect& area, double width, double height, Placement placement) {
   return {left, top, left + width, top + height};
 }
 
+// The corner a fixed location names; nothing for "best".
+std::optional<Placement> FixedPlacement(LegendLocation location) {
+  switch (location) {
+    case LegendLocation::kUpperRight:
+      return kUpperRight;
+    case LegendLocation::kUpperLeft:
+      return kUpperLeft;
+    case LegendLocation::kLowerLeft:
+      return kLowerLeft;
+    case LegendLocation::kLowerRight:
+      return kLowerRight;
+    case LegendLocation::kBest:
+    case LegendLocation::kNone:
+      break;
+  }
+  return std::nullopt;
+}
+
 constexpr double kObstacleCost = 1e9;
 
 double Cost(const Rect& box, const PanelLayout& main, const std::vector<Rect>& obstacles) {
@@ -62,31 +80,17 @@ std::optional<LegendLayout> LayoutLegend(const Axes& axes, const std::vector<Lin
   const Rect area = main.plot.Inflated(-theme.legend_inset);
 
   LegendLayout legend;
-  switch (axes.legend) {
-    case LegendLocation::kUpperRight:
-      legend.box = Place(area, width, height, kUpperRight);
-      break;
-    case LegendLocation::kUpperLeft:
-      legend.box = Place(area, width, height, kUpperLeft);
-      break;
-    case LegendLocation::kLowerLeft:
-      legend.box = Place(area, width, height, kLowerLeft);
-      break;
-    case LegendLocation::kLowerRight:
-      legend.box = Place(area, width, height, kLowerRight);
-      break;
-    case LegendLocation::kBest:
-    case LegendLocation::kNone: {
-      double best = std::numeric_limits<double>::infinity();
-      for (const Placement& candidate : kCandidates) {
-        const Rect box = Place(area, width, height, candidate);
-        const double cost = Cost(box, main, obstacles);
-        if (cost < best) {
-          best = cost;
-          legend.box = box;
-        }
+  if (const std::optional<Placement> fixed = FixedPlacement(axes.legend)) {
+    legend.box = Place(area, width, height, *fixed);
+  } else {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Placement& candidate : kCandidates) {
+      const Rect box = Place(area, width, height, candidate);
+      const double cost = Cost(box, main, obstacles);
+      if (cost < best) {
+        best = cost;
+        legend.box = box;
       }
-      break;
     }
   }
 

@@ -5,16 +5,15 @@
 namespace blocksim::renderer {
 namespace {
 
-// The pixel column (or row) whose centre is nearest `v`, as its [lo, hi) edges.
-double PixelStart(double v) { return std::floor(v); }
-
+// One-pixel lines through the pixels that hold their end points: a coordinate on a pixel centre,
+// as the plot edges are, covers exactly that pixel.
 void VerticalLine(Canvas& canvas, double x, double top, double bottom, const Color& color) {
-  const double left = PixelStart(x);
+  const double left = std::floor(x);
   canvas.DrawRectangle({left, std::floor(top), left + 1, std::floor(bottom) + 1}, color);
 }
 
 void HorizontalLine(Canvas& canvas, double y, double left, double right, const Color& color) {
-  const double top = PixelStart(y);
+  const double top = std::floor(y);
   canvas.DrawRectangle({std::floor(left), top, std::floor(right) + 1, top + 1}, color);
 }
 

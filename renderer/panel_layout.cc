@@ -133,6 +133,12 @@ Rect Extent(const PanelLayout& panel, const TextMeasurer& measurer) {
   return extent;
 }
 
+Margins MarginsOf(const PanelLayout& panel, const TextMeasurer& measurer) {
+  const Rect extent = Extent(panel, measurer);
+  return {panel.plot.left - extent.left, panel.plot.top - extent.top,
+          extent.right - panel.plot.right, extent.bottom - panel.plot.bottom};
+}
+
 void AddSeriesPaths(const std::vector<Series>& series, const std::vector<LineStyle>& styles,
                     PanelLayout* panel) {
   for (std::size_t s = 0; s < series.size(); ++s) {

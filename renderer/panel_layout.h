@@ -26,6 +26,15 @@ double TickLabelsLeft(const PanelLayout& panel, const TextMeasurer& measurer);
 // The union of the texts' ink boxes and the plot rectangle.
 Rect Extent(const PanelLayout& panel, const TextMeasurer& measurer);
 
+// Space that a panel's texts take outside its plot rectangle, on each side.
+struct Margins {
+  double left = 0;
+  double top = 0;
+  double right = 0;
+  double bottom = 0;
+};
+Margins MarginsOf(const PanelLayout& panel, const TextMeasurer& measurer);
+
 // Appends the series, mapped to pixels, decimated per pixel column and clipped to a little more
 // than the plot (the scissor box does the exact clipping).
 void AddSeriesPaths(const std::vector<Series>& series, const std::vector<LineStyle>& styles,

@@ -10,7 +10,6 @@
 // Ports: input r; outputs z1 (tracked reference, unit of r) and z2 (its derivative, unit of r
 // per second), both from the state only, so a TD adds no direct feedthrough.
 
-#include <string>
 #include <vector>
 
 #include "core/block.h"

@@ -20,7 +20,7 @@ PmdcConstants PmdcConstants::FromParameters(const Parameters& p) {
           p.GetNumber("J"), p.GetNumber("b"), p.GetNumber("N")};
 }
 
-void PmdcConstants::Check(const ParameterRules& rules) const {
+const PmdcConstants& PmdcConstants::Checked(const ParameterRules& rules) const {
   rules.NonNegative("R", R);
   rules.Positive("L", L);
   rules.NonNegative("Kb", Kb);
@@ -28,6 +28,7 @@ void PmdcConstants::Check(const ParameterRules& rules) const {
   rules.Positive("J", J);
   rules.NonNegative("b", b);
   rules.Positive("N", N);
+  return *this;
 }
 
 }  // namespace blocksim

@@ -28,8 +28,8 @@ struct PmdcConstants {
   // The parameter specs R, L, Kb, Kt, J, b, N and their reading and checking.
   static std::vector<ParameterSpec> Specs();
   static PmdcConstants FromParameters(const Parameters& parameters);
-  // Throws ParameterError for a constant out of its physical range.
-  void Check(const ParameterRules& rules) const;
+  // These constants; throws ParameterError for one out of its physical range.
+  const PmdcConstants& Checked(const ParameterRules& rules) const;
 };
 
 }  // namespace blocksim

@@ -12,16 +12,11 @@ PmdcMotorSettings FromParameters(const Parameters& p) {
           p.GetNumber("b0")};
 }
 
-const PmdcConstants& Checked(const PmdcConstants& constants) {
-  constants.Check(kRules);
-  return constants;
-}
-
 }  // namespace
 
 PmdcMotor::PmdcMotor(const PmdcMotorSettings& s)
     : Block("PmdcMotor"),
-      c_(Checked(s.motor)),
+      c_(s.motor.Checked(kRules)),
       Fc_(kRules.NonNegative("Fc", s.Fc)),
       b0_(kRules.Finite("b0", s.b0) == 0 ? c_.InputGain() : s.b0) {
   DeclareInput("v", 1, "V");
@@ -51,6 +46,11 @@ double PmdcMotor::MotorAcceleration(const Context& context) const {
   return (c_.Kt * x[1] - LoadTorque(context) - c_.b * x[0]) / c_.J;
 }
 
+double PmdcMotor::CurrentRate(const Context& context) const {
+  const auto x = context.continuous_state();
+  return (-c_.R * x[1] + context.input_value(kVoltage) - c_.Kb * x[0]) / c_.L;
+}
+
 void PmdcMotor::CalcOutput(int port, const Context& context, VectorRef output) const {
   const auto x = context.continuous_state();
   switch (port) {
@@ -70,19 +70,17 @@ void PmdcMotor::CalcOutput(int port, const Context& context, VectorRef output) c
       output[0] = MotorAcceleration(context) / c_.N;
       break;
     case kDisturbance: {
-      const double v = context.input_value(kVoltage);
-      const double di = (-c_.R * x[1] + v - c_.Kb * x[0]) / c_.L;
-      const double ddy = (c_.Kt * di - c_.b * MotorAcceleration(context)) / (c_.J * c_.N);
-      output[0] = ddy - b0_ * v;
+      const double ddy =
+          (c_.Kt * CurrentRate(context) - c_.b * MotorAcceleration(context)) / (c_.J * c_.N);
+      output[0] = ddy - b0_ * context.input_value(kVoltage);
       break;
     }
   }
 }
 
 void PmdcMotor::CalcDerivatives(const Context& context, VectorRef derivatives) const {
-  const auto x = context.continuous_state();
   derivatives[0] = MotorAcceleration(context);
-  derivatives[1] = (-c_.R * x[1] + context.input_value(kVoltage) - c_.Kb * x[0]) / c_.L;
+  derivatives[1] = CurrentRate(context);
 }
 
 void PmdcMotor::CalcZeroCrossings(const Context& context, VectorRef functions) const {

@@ -63,7 +63,6 @@ class PmdcMotor final : public Block {
   explicit PmdcMotor(const Parameters& parameters);
   static BlockType Describe();
 
-  const PmdcConstants& constants() const { return c_; }
   double b0() const { return b0_; }
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
@@ -74,6 +73,8 @@ class PmdcMotor final : public Block {
   // T_L with the friction sign from the mode.
   double LoadTorque(const Context& context) const;
   double MotorAcceleration(const Context& context) const;
+  // i' = (-R i + v - Kb w) / L.
+  double CurrentRate(const Context& context) const;
 
   PmdcConstants c_;
   double Fc_;

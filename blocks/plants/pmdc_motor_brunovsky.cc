@@ -11,16 +11,11 @@ PmdcMotorBrunovskySettings FromParameters(const Parameters& p) {
   return {PmdcConstants::FromParameters(p), p.GetNumber("w0"), p.GetNumber("dw0")};
 }
 
-const PmdcConstants& Checked(const PmdcConstants& constants) {
-  constants.Check(kRules);
-  return constants;
-}
-
 }  // namespace
 
 PmdcMotorBrunovsky::PmdcMotorBrunovsky(const PmdcMotorBrunovskySettings& s)
     : Block("PmdcMotorBrunovsky") {
-  const PmdcConstants& c = Checked(s.motor);
+  const PmdcConstants& c = s.motor.Checked(kRules);
   N_ = c.N;
   a1_ = (c.R * c.b + c.Kt * c.Kb) / (c.L * c.J);
   a2_ = (c.L * c.b + c.R * c.J) / (c.L * c.J);

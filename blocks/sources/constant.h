@@ -18,8 +18,6 @@ class Constant final : public Block {
   explicit Constant(const Parameters& parameters);
   static BlockType Describe();
 
-  const Eigen::VectorXd& value() const { return value_; }
-
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
 
  private:

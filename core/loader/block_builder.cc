@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/loader/join_names.h"
+#include "core/join_names.h"
 #include "core/loader/seed.h"
 
 namespace blocksim {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/loader/join_names.h"
+#include "core/join_names.h"
 #include "core/numbers.h"
 
 namespace blocksim {

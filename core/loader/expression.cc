@@ -6,7 +6,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "core/loader/join_names.h"
+#include "core/join_names.h"
 #include "core/numbers.h"
 
 namespace blocksim {

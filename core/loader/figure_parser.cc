@@ -5,8 +5,8 @@
 #include <cctype>
 #include <string_view>
 
+#include "core/join_names.h"
 #include "core/loader/element_rules.h"
-#include "core/loader/join_names.h"
 
 namespace blocksim {
 namespace {

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <optional>
 
-#include "core/loader/join_names.h"
+#include "core/join_names.h"
 
 namespace blocksim {
 namespace {

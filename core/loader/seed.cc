@@ -1,5 +1,7 @@
 #include "core/loader/seed.h"
 
+#include <charconv>
+
 namespace blocksim {
 
 std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash) {
@@ -16,6 +18,15 @@ std::uint64_t DeriveBlockSeed(std::uint64_t run_seed, std::string_view full_name
   for (int i = 0; i < 8; ++i) seed_bytes[i] = static_cast<char>((run_seed >> (8 * i)) & 0xFF);
   const std::uint64_t hash = Fnv1a64(full_name, Fnv1a64(std::string_view(seed_bytes, 8)));
   return hash % 1000000000ull;
+}
+
+std::optional<std::uint64_t> ParseSeed(std::string_view text) {
+  std::uint64_t seed = 0;
+  const auto result = std::from_chars(text.data(), text.data() + text.size(), seed);
+  if (text.empty() || result.ec != std::errc{} || result.ptr != text.data() + text.size()) {
+    return std::nullopt;
+  }
+  return seed;
 }
 
 }  // namespace blocksim

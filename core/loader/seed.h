@@ -9,6 +9,7 @@
 // The modulus keeps the seed a whole number that an Integer parameter accepts.
 
 #include <cstdint>
+#include <optional>
 #include <string_view>
 
 namespace blocksim {
@@ -19,5 +20,9 @@ inline constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
 std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash = kFnvOffsetBasis);
 
 std::uint64_t DeriveBlockSeed(std::uint64_t run_seed, std::string_view full_name);
+
+// A run seed as written in a diagram or on the command line: a whole number in [0, 2^64) with
+// no sign, or nullopt.
+std::optional<std::uint64_t> ParseSeed(std::string_view text);
 
 }  // namespace blocksim

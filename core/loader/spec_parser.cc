@@ -1,27 +1,26 @@
 #include "core/loader/spec_parser.h"
 
 #include <algorithm>
-#include <charconv>
 #include <filesystem>
 
+#include "core/join_names.h"
 #include "core/loader/element_rules.h"
 #include "core/loader/expression.h"
 #include "core/loader/figure_parser.h"
-#include "core/loader/join_names.h"
 #include "core/loader/port_reference.h"
+#include "core/loader/seed.h"
 #include "core/loader/xml_tree.h"
 
 namespace blocksim {
 namespace {
 
-std::uint64_t ParseSeed(const XmlElement& element, const std::string& text) {
-  std::uint64_t seed = 0;
-  const auto result = std::from_chars(text.data(), text.data() + text.size(), seed);
-  if (result.ec != std::errc{} || result.ptr != text.data() + text.size() || text.empty()) {
+std::uint64_t SeedAttribute(const XmlElement& element, const std::string& text) {
+  const std::optional<std::uint64_t> seed = ParseSeed(text);
+  if (!seed) {
     throw Error(element.origin, DescribeAttribute(element, "seed") +
                                     " must be a whole number from 0 to 2^64-1, got '" + text + "'");
   }
-  return seed;
+  return *seed;
 }
 
 std::vector<ParameterDefinition> ParseParameters(const XmlElement& element, FileKind kind) {
@@ -117,7 +116,7 @@ SimulationSpec ParseSimulation(const XmlElement& element) {
   SimulationSpec simulation{{}, std::nullopt, element.origin};
   for (const XmlAttribute& attribute : element.attributes) {
     if (attribute.name == "seed") {
-      simulation.seed = ParseSeed(element, attribute.value);
+      simulation.seed = SeedAttribute(element, attribute.value);
     } else {
       simulation.settings.push_back({attribute.name, attribute.value});
     }

@@ -7,7 +7,6 @@
 // EnergyMeter below is a block of this program's own, wired in beside the library's blocks.
 
 #include <cstdio>
-#include <memory>
 #include <string>
 
 #include "blocks/adrc/adrc_law.h"

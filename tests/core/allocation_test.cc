@@ -8,7 +8,6 @@
 #include "tests/core/allocation_counter.h"
 #include "tests/core/diagram_runner.h"
 
-
 namespace blocksim {
 namespace {
 

@@ -2,7 +2,6 @@
 // Shared by the engine tests: build blocks by type name from the standard registry, and run a
 // diagram to a log in one call.
 
-#include <cmath>
 #include <string>
 #include <vector>
 

@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/block_harness.h"
-#include "tests/blocks/adrc/adrc_test_util.h"
+#include "tests/blocks/block_test_util.h"
 
 namespace blocksim {
 namespace {

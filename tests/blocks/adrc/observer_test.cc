@@ -8,7 +8,7 @@
 #include "blocks/adrc/leso.h"
 #include "blocks/adrc/nleso.h"
 #include "core/block_harness.h"
-#include "tests/blocks/adrc/adrc_test_util.h"
+#include "tests/blocks/block_test_util.h"
 
 namespace blocksim {
 namespace {

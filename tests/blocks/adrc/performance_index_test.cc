@@ -5,7 +5,7 @@
 #include "blocks/sinks/isu.h"
 #include "blocks/sinks/itae.h"
 #include "core/block_harness.h"
-#include "tests/blocks/adrc/adrc_test_util.h"
+#include "tests/blocks/block_test_util.h"
 
 namespace blocksim {
 namespace {

@@ -6,7 +6,7 @@
 
 #include "blocks/plants/pmdc_motor_brunovsky.h"
 #include "core/block_harness.h"
-#include "tests/blocks/adrc/adrc_test_util.h"
+#include "tests/blocks/block_test_util.h"
 
 namespace blocksim {
 namespace {

@@ -3,7 +3,7 @@
 #include <set>
 
 #include "blocks/standard_blocks.h"
-#include "tests/blocks/adrc/adrc_test_util.h"
+#include "tests/blocks/block_test_util.h"
 
 namespace blocksim {
 namespace {

@@ -7,7 +7,7 @@
 #include "blocks/adrc/linear_td.h"
 #include "blocks/adrc/sond.h"
 #include "core/block_harness.h"
-#include "tests/blocks/adrc/adrc_test_util.h"
+#include "tests/blocks/block_test_util.h"
 
 namespace blocksim {
 namespace {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/block_harness.h"
-#include "tests/blocks/primitives/primitive_test_support.h"
+#include "tests/blocks/block_test_util.h"
 
 namespace blocksim {
 namespace {

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "core/block_harness.h"
-#include "tests/blocks/primitives/primitive_test_support.h"
+#include "tests/blocks/block_test_util.h"
 
 namespace blocksim {
 namespace {

@@ -1,8 +1,10 @@
 #pragma once
-// Helpers shared by the ADRC block tests.
+// Helpers shared by the block tests: vectors from literals, element-wise comparison and
+// parameter-error checks.
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <initializer_list>
 #include <string>
 
@@ -26,7 +28,8 @@ inline ::testing::AssertionResult VectorNear(const Eigen::VectorXd& actual,
            << "size " << actual.size() << " != expected size " << expected.size();
   }
   for (Eigen::Index i = 0; i < actual.size(); ++i) {
-    if (!(std::abs(actual[i] - expected[i]) <= tolerance)) {
+    // Equal values pass even when infinite, where the difference is NaN.
+    if (!(actual[i] == expected[i] || std::abs(actual[i] - expected[i]) <= tolerance)) {
       return ::testing::AssertionFailure()
              << "element " << i << ": " << actual[i] << " != expected " << expected[i]
              << " (tolerance " << tolerance << ")";
@@ -35,15 +38,22 @@ inline ::testing::AssertionResult VectorNear(const Eigen::VectorXd& actual,
   return ::testing::AssertionSuccess();
 }
 
-// `make` throws a ParameterError that names `parameter` both as its parameter and in its text.
+inline void ExpectVectorNear(const Eigen::VectorXd& actual, const Eigen::VectorXd& expected,
+                             double tolerance = 1e-12) {
+  EXPECT_TRUE(VectorNear(actual, expected, tolerance));
+}
+
+// `make` throws a ParameterError that names `parameter` both as its parameter and in its
+// message, and whose message contains `rule`.
 template <class Make>
-void ExpectParameterError(Make&& make, const std::string& parameter) {
+void ExpectParameterError(Make&& make, const std::string& parameter, const std::string& rule = "") {
   try {
     make();
     ADD_FAILURE() << "expected a ParameterError for '" << parameter << "'";
   } catch (const ParameterError& e) {
-    EXPECT_EQ(e.parameter(), parameter) << e.what();
-    EXPECT_NE(std::string(e.what()).find("'" + parameter + "'"), std::string::npos) << e.what();
+    EXPECT_EQ(e.parameter(), parameter) << e.message();
+    EXPECT_NE(e.message().find("'" + parameter + "'"), std::string::npos) << e.message();
+    EXPECT_NE(e.message().find(rule), std::string::npos) << e.message();
   }
 }
 
