@@ -38,24 +38,12 @@ class Rosenbrock4Stepper final : public Simulator::Stepper {
   }
 
   double Step(double limit) override {
-    const double time = dense_.current_time();
-    double step = dense_.current_time_step();
-    next_step_ = step;
-    if (time + step > limit) {
-      interpolated_ = dense_.current_state();
-      dense_.initialize(interpolated_, time, limit - time);
-      step = limit - time;
-    }
-    try {
-      const auto [from, to] =
-          dense_.do_step(std::make_pair(RightHandSide{&functions_}, Jacobian{&functions_}));
-      if (to - from < MinimumStep(from) && to < limit) throw StepSizeUnderflow{from, to - from};
-      const Vector& x = dense_.current_state();
-      std::copy(x.begin(), x.end(), current_.begin());
-      return to;
-    } catch (const odeint::step_adjustment_error&) {
-      throw StepSizeUnderflow{time, step};
-    }
+    const double end =
+        DenseStepUpTo(dense_, std::make_pair(RightHandSide{&functions_}, Jacobian{&functions_}),
+                      limit, interpolated_, next_step_);
+    const Vector& x = dense_.current_state();
+    std::copy(x.begin(), x.end(), current_.begin());
+    return end;
   }
 
   const State& state() const override { return current_; }

@@ -3,6 +3,7 @@
 // to a limit, ask for the state anywhere inside the last step (for event location and the
 // output grid), and restart after a discontinuity. Internal to the simulator.
 
+#include <boost/numeric/odeint/util/odeint_error.hpp>
 #include <memory>
 #include <vector>
 
@@ -60,6 +61,30 @@ struct ModelSystem {
 
 // Below this a step no longer moves time meaningfully.
 double MinimumStep(double time);
+
+// One step of an odeint dense-output stepper, not past `limit`: a step that would pass it is
+// restarted to end there, and `natural_step` keeps the step the error control had chosen, for
+// after a restart. `scratch` holds the state meanwhile, since initialize() must not read the
+// state it overwrites. Returns the step's end; throws StepSizeUnderflow.
+template <class Dense, class System, class StateType>
+double DenseStepUpTo(Dense& dense, System system, double limit, StateType& scratch,
+                     double& natural_step) {
+  const double time = dense.current_time();
+  double step = dense.current_time_step();
+  natural_step = step;
+  if (time + step > limit) {
+    scratch = dense.current_state();
+    dense.initialize(scratch, time, limit - time);
+    step = limit - time;
+  }
+  try {
+    const auto [from, to] = dense.do_step(system);
+    if (to - from < MinimumStep(from) && to < limit) throw StepSizeUnderflow{from, to - from};
+    return to;
+  } catch (const boost::numeric::odeint::step_adjustment_error&) {
+    throw StepSizeUnderflow{time, step};
+  }
+}
 
 // The stiff solver, built in its own translation unit (see simulator_rosenbrock4.cc).
 std::unique_ptr<Simulator::Stepper> MakeRosenbrock4Stepper(const SimulatorConfig& config,

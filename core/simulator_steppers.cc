@@ -98,22 +98,7 @@ class Dopri5Stepper final : public Simulator::Stepper {
   }
 
   double Step(double limit) override {
-    const double time = dense_.current_time();
-    double step = dense_.current_time_step();
-    next_step_ = step;
-    if (time + step > limit) {
-      // Land on the limit; next_step_ keeps the natural step for after it.
-      scratch_ = dense_.current_state();
-      dense_.initialize(scratch_, time, limit - time);
-      step = limit - time;
-    }
-    try {
-      const auto [from, to] = dense_.do_step(system_);
-      if (to - from < MinimumStep(from) && to < limit) throw StepSizeUnderflow{from, to - from};
-      return to;
-    } catch (const odeint::step_adjustment_error&) {
-      throw StepSizeUnderflow{time, step};
-    }
+    return DenseStepUpTo(dense_, system_, limit, scratch_, next_step_);
   }
 
   const State& state() const override { return dense_.current_state(); }
