@@ -5,8 +5,8 @@
 #include <memory>
 #include <sstream>
 
-#include "core/errors.h"
-#include "core/numbers.h"
+#include "core/base/errors.h"
+#include "core/base/numbers.h"
 
 namespace blocksim {
 namespace {

@@ -3,8 +3,8 @@
 #include <fstream>
 #include <string_view>
 
-#include "core/errors.h"
-#include "core/numbers.h"
+#include "core/base/errors.h"
+#include "core/base/numbers.h"
 
 namespace blocksim {
 namespace {

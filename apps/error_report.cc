@@ -1,6 +1,6 @@
 #include "apps/error_report.h"
 
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim {
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "core/errors.h"
-#include "core/join_names.h"
+#include "core/base/errors.h"
+#include "core/base/join_names.h"
 
 namespace blocksim {
 namespace {

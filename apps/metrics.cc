@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "apps/version.h"
-#include "core/atomic_file.h"
+#include "core/base/atomic_file.h"
 
 namespace blocksim {
 namespace {

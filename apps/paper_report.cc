@@ -8,7 +8,7 @@
 #include <sstream>
 
 #include "apps/csv_reader.h"
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim {
 namespace {

@@ -5,7 +5,7 @@
 #include "apps/csv_reader.h"
 #include "apps/error_report.h"
 #include "apps/figure_builder.h"
-#include "core/errors.h"
+#include "core/base/errors.h"
 #include "renderer/render.h"
 
 namespace blocksim {

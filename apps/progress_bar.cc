@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "core/numbers.h"
+#include "core/base/numbers.h"
 
 namespace blocksim {
 namespace {

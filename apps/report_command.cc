@@ -4,7 +4,7 @@
 
 #include "apps/error_report.h"
 #include "apps/paper_report.h"
-#include "core/atomic_file.h"
+#include "core/base/atomic_file.h"
 
 namespace blocksim {
 

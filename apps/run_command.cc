@@ -12,7 +12,7 @@
 #include "apps/metrics.h"
 #include "apps/progress_bar.h"
 #include "blocks/standard_blocks.h"
-#include "core/errors.h"
+#include "core/base/errors.h"
 #include "renderer/render.h"
 
 namespace blocksim {

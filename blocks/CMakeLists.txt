@@ -1,4 +1,48 @@
-# Every block is one header/source pair in a themed folder; the list is gathered so that adding a
-# block means adding its two files and its line in a register_*.cc.
-file(GLOB_RECURSE block_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
-blocksim_library(NAME blocks SOURCES ${block_sources} DEPS blocksim::core)
+# Every block is one header/source pair in a themed folder; adding a block means adding its
+# source here and its line in a register_*.cc.
+blocksim_library(NAME blocks
+  SOURCES
+    adrc/adrc_law.cc
+    adrc/extended_state_observer.cc
+    adrc/fal.cc
+    adrc/fhan.cc
+    adrc/fhan_td.cc
+    adrc/han_eso.cc
+    adrc/inlsef.cc
+    adrc/leso.cc
+    adrc/linear_td.cc
+    adrc/nleso.cc
+    adrc/nlsef.cc
+    adrc/sond.cc
+    adrc/state_error_feedback.cc
+    adrc/tracking_differentiator.cc
+    discrete/zero_order_hold.cc
+    indices/iae.cc
+    indices/ise.cc
+    indices/isu.cc
+    indices/itae.cc
+    indices/performance_index.cc
+    math/demux.cc
+    math/gain.cc
+    math/integrator.cc
+    math/mux.cc
+    math/product.cc
+    math/state_space.cc
+    math/sum.cc
+    math/transfer_function.cc
+    nonlinear/saturation.cc
+    nonlinear/sign.cc
+    parameter_checks.cc
+    plants/pmdc_constants.cc
+    plants/pmdc_motor.cc
+    plants/pmdc_motor_brunovsky.cc
+    register_adrc.cc
+    register_primitives.cc
+    sources/clock.cc
+    sources/constant.cc
+    sources/gaussian_noise.cc
+    sources/ramp.cc
+    sources/sine.cc
+    sources/step.cc
+    standard_blocks.cc
+  DEPS blocksim::core)

@@ -2,13 +2,18 @@
 
 #include <cmath>
 
-#include "core/errors.h"
-#include "core/numbers.h"
+#include "core/base/errors.h"
+#include "core/base/numbers.h"
 
 namespace blocksim {
 
-void FailParameter(const std::string& type, const std::string& name, const std::string& rule) {
-  throw ParameterError(name, "parameter '" + name + "' of " + type + " " + rule);
+void CheckSize(const std::string& type, const std::string& name, std::size_t actual,
+               std::size_t expected, const std::string& why) {
+  if (actual != expected) {
+    FailParameter(type, name,
+                  "needs " + std::to_string(expected) + " values (" + why + "), got " +
+                      std::to_string(actual));
+  }
 }
 
 int CheckWidth(const std::string& type, int width, const std::string& name) {

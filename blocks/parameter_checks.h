@@ -1,21 +1,22 @@
 #pragma once
-// Parameter checks and conversions shared by the blocks' constructors (range rules bound to a
-// block type are in parameter_rules.h). A broken rule
-// throws ParameterError whose message reads "parameter '<name>' of <type> <rule>, got <value>",
-// the shape the registry uses for unknown or mistyped parameters.
+// The checks and conversions that a block's constructor makes across its parameters, where one
+// parameter's rule depends on another (a vector's size on an order). Rules of one parameter
+// alone are in its ParameterTable field. Both report through FailParameter
+// (core/parameter_rule.h), so every block words a bad parameter the same way.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 #include "core/eigen_types.h"
+#include "core/parameter_rule.h"
 #include "core/port.h"
 
 namespace blocksim {
 
-// Throws ParameterError for `name` of block type `type`; `rule` reads as a predicate
-// ("must be positive, got 0").
-[[noreturn]] void FailParameter(const std::string& type, const std::string& name,
-                                const std::string& rule);
+// A vector parameter with exactly `expected` elements; `why` says where the count comes from.
+void CheckSize(const std::string& type, const std::string& name, std::size_t actual,
+               std::size_t expected, const std::string& why);
 
 // A port width: at least 1.
 int CheckWidth(const std::string& type, int width, const std::string& name = "width");

@@ -9,10 +9,10 @@
 #include "blocks/adrc/sond.h"
 #include "blocks/plants/pmdc_motor.h"
 #include "blocks/plants/pmdc_motor_brunovsky.h"
-#include "blocks/sinks/iae.h"
-#include "blocks/sinks/ise.h"
-#include "blocks/sinks/isu.h"
-#include "blocks/sinks/itae.h"
+#include "blocks/indices/iae.h"
+#include "blocks/indices/ise.h"
+#include "blocks/indices/isu.h"
+#include "blocks/indices/itae.h"
 #include "blocks/standard_blocks.h"
 
 namespace blocksim {

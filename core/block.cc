@@ -47,10 +47,10 @@ int Block::DeclareInput(std::string name, int width, std::string unit) {
   return num_inputs() - 1;
 }
 
-int Block::DeclareOutput(std::string name, int width, std::string unit,
-                         Feedthrough feedthrough) {
+int Block::DeclareOutput(std::string name, int width, std::string unit, Feedthrough feedthrough,
+                         OutputRole role) {
   if (width < 1) throw std::logic_error("output '" + name + "' needs a width of at least 1");
-  outputs_.push_back({std::move(name), width, std::move(unit), std::move(feedthrough)});
+  outputs_.push_back({std::move(name), width, std::move(unit), std::move(feedthrough), role});
   return num_outputs() - 1;
 }
 

@@ -65,7 +65,8 @@ class Block {
 
   // Each returns the new port's index.
   int DeclareInput(std::string name, int width = 1, std::string unit = "");
-  int DeclareOutput(std::string name, int width, std::string unit, Feedthrough feedthrough);
+  int DeclareOutput(std::string name, int width, std::string unit, Feedthrough feedthrough,
+                    OutputRole role = OutputRole::kSignal);
 
   void DeclareContinuousState(Eigen::VectorXd initial, std::vector<std::string> names = {});
   void DeclareDiscreteState(Eigen::VectorXd initial, SampleTime sample_time,

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <tuple>
+#include <utility>
 
-#include "core/join_names.h"
+#include "core/base/join_names.h"
 
 namespace blocksim {
 namespace {
@@ -29,10 +29,17 @@ size_t EditDistance(const std::string& a, const std::string& b) {
 bool FitsKind(const ParameterValue& value, ParameterKind kind) {
   switch (kind) {
     case ParameterKind::kText: return std::holds_alternative<std::string>(value);
-    case ParameterKind::kVector: return !std::holds_alternative<std::string>(value);
+    case ParameterKind::kVector:
+      return std::holds_alternative<double>(value) ||
+             std::holds_alternative<std::vector<double>>(value);
+    case ParameterKind::kSeed:
+      return std::holds_alternative<std::uint64_t>(value) || std::holds_alternative<double>(value);
     case ParameterKind::kNumber:
     case ParameterKind::kInteger: {
-      if (std::holds_alternative<std::string>(value)) return false;
+      if (!std::holds_alternative<double>(value) &&
+          !std::holds_alternative<std::vector<double>>(value)) {
+        return false;
+      }
       if (const auto* vector = std::get_if<std::vector<double>>(&value)) {
         return vector->size() == 1;
       }
@@ -60,7 +67,7 @@ std::vector<const BlockType*> BlockRegistry::All() const {
   std::vector<const BlockType*> all;
   for (const BlockType& type : types_) all.push_back(&type);
   std::sort(all.begin(), all.end(), [](const BlockType* a, const BlockType* b) {
-    return std::tie(a->category, a->name) < std::tie(b->category, b->name);
+    return std::pair(a->category, a->name) < std::pair(b->category, b->name);
   });
   return all;
 }
@@ -103,7 +110,9 @@ Parameters BlockRegistry::Complete(const BlockType& type, const Parameters& give
       throw ParameterError(spec.name, type.name + " needs parameter '" + spec.name + "' (" +
                                           spec.help + ")");
     }
-    if (spec.kind == ParameterKind::kInteger) complete.GetInteger(spec.name);  // whole numbers only
+    // Whole numbers only, and seeds exact.
+    if (spec.kind == ParameterKind::kInteger) complete.GetInteger(spec.name);
+    if (spec.kind == ParameterKind::kSeed) complete.Set(spec.name, complete.GetSeed(spec.name));
   }
   return complete;
 }

@@ -3,25 +3,15 @@
 // lists. Each type carries its documentation and parameter specifications, and the registry
 // checks given parameters against them (unknown, missing, wrong kind) before a block is built.
 
-#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/block.h"
+#include "core/block_type.h"
 #include "core/parameters.h"
 
 namespace blocksim {
-
-struct BlockType {
-  std::string name;      // "PmdcMotor"
-  std::string category;  // "sources", "math", "nonlinear", "discrete", "adrc", "plants", "sinks"
-  std::string summary;   // one line
-  std::string equations;  // the equations the block implements, as plain text
-  std::vector<ParameterSpec> parameters;
-  // Builds the block from parameters that the registry has checked and completed with defaults.
-  std::function<std::unique_ptr<Block>(const Parameters&)> make;
-};
 
 class BlockRegistry {
  public:

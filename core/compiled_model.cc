@@ -3,7 +3,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim {
 namespace {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/block.h"
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim {
 

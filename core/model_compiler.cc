@@ -7,8 +7,8 @@
 #include <optional>
 
 #include "core/compiled_model.h"
-#include "core/errors.h"
-#include "core/join_names.h"
+#include "core/base/errors.h"
+#include "core/base/join_names.h"
 
 namespace blocksim {
 namespace {

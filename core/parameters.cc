@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "core/numbers.h"
+#include "core/base/numbers.h"
 
 namespace blocksim {
 
@@ -12,6 +12,7 @@ const char* ToString(ParameterKind kind) {
     case ParameterKind::kInteger: return "integer";
     case ParameterKind::kVector: return "vector";
     case ParameterKind::kText: return "text";
+    case ParameterKind::kSeed: return "seed";
   }
   return "?";
 }
@@ -105,7 +106,22 @@ const std::string& Parameters::GetText(const std::string& name) const {
   throw ParameterError(name, "parameter '" + name + "' must be text, got " + ToString(value));
 }
 
+std::uint64_t Parameters::GetSeed(const std::string& name) const {
+  const ParameterValue& value = Get(name);
+  if (const auto* seed = std::get_if<std::uint64_t>(&value)) return *seed;
+  if (const double* number = std::get_if<double>(&value)) {
+    // Below 2^53 every whole double is exact, so the seed is the number written.
+    if (*number >= 0 && *number < 9007199254740992.0 && std::floor(*number) == *number) {
+      return static_cast<std::uint64_t>(*number);
+    }
+  }
+  throw ParameterError(name, "parameter '" + name +
+                                 "' must be a seed, a whole number from 0 to 2^64-1, got " +
+                                 ToString(value));
+}
+
 std::string ToString(const ParameterValue& value) {
+  if (const auto* seed = std::get_if<std::uint64_t>(&value)) return std::to_string(*seed);
   if (const double* number = std::get_if<double>(&value)) return FormatNumber(*number);
   if (const auto* vector = std::get_if<std::vector<double>>(&value)) {
     std::string text = "[";

@@ -3,20 +3,22 @@
 // a block is constructed from. Values arrive already evaluated (expressions are the loader's
 // business), so a block only reads numbers, vectors and text.
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <variant>
 #include <vector>
 
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim {
 
-enum class ParameterKind { kNumber, kInteger, kVector, kText };
+enum class ParameterKind { kNumber, kInteger, kVector, kText, kSeed };
 
 const char* ToString(ParameterKind kind);
 
-using ParameterValue = std::variant<double, std::vector<double>, std::string>;
+// A seed is a 64-bit word, kept apart from numbers so that it is exact over its whole range.
+using ParameterValue = std::variant<double, std::vector<double>, std::string, std::uint64_t>;
 
 // One documented parameter of a block type. A parameter without a default is required.
 struct ParameterSpec {
@@ -25,6 +27,8 @@ struct ParameterSpec {
   std::optional<ParameterValue> default_value;
   std::string unit;
   std::string help;
+  std::string rule;      // what the value must obey ("must be positive"), for the docs
+  bool tunable = false;  // a run may change it without a new compile (widths and orders may not)
 };
 
 // Shorthands that keep block descriptions one line per parameter.
@@ -50,6 +54,8 @@ class Parameters {
   int GetInteger(const std::string& name) const;
   std::vector<double> GetVector(const std::string& name) const;
   const std::string& GetText(const std::string& name) const;
+  // A seed, or a number that is a whole, non-negative and exactly representable one.
+  std::uint64_t GetSeed(const std::string& name) const;
 
  private:
   const ParameterValue& Get(const std::string& name) const;
@@ -58,7 +64,7 @@ class Parameters {
   std::vector<std::pair<std::string, ParameterValue>> values_;
 };
 
-// Formats a value for listings and messages: "0.5", "[3 105 1225]", "\"+-\"".
+// Formats a value for listings and messages: "0.5", "[3 105 1225]", "\"+-\"", "42".
 std::string ToString(const ParameterValue& value);
 
 }  // namespace blocksim

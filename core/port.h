@@ -32,11 +32,17 @@ class Feedthrough {
   std::vector<int> inputs_;
 };
 
+// What an output stands for beyond its value. A performance index (ITAE, ISU) is a figure of
+// merit of the whole run: its value at the end of a run is reported in metrics.json and by
+// studies.
+enum class OutputRole { kSignal, kPerformanceIndex };
+
 struct OutputPort {
   std::string name;
   int width = 1;
   std::string unit;
   Feedthrough feedthrough = Feedthrough::None();
+  OutputRole role = OutputRole::kSignal;
 };
 
 // Sample period and offset of a block's discrete state: hits at offset + k * period.

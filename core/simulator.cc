@@ -3,8 +3,8 @@
 #include <chrono>
 #include <cmath>
 
-#include "core/errors.h"
-#include "core/numbers.h"
+#include "core/base/errors.h"
+#include "core/base/numbers.h"
 #include "core/sgn.h"
 #include "core/simulator_stepper.h"
 

@@ -9,8 +9,8 @@
 #include <cmath>
 #include <limits>
 
-#include "core/errors.h"
-#include "core/join_names.h"
+#include "core/base/errors.h"
+#include "core/base/join_names.h"
 #include "core/simulator_stepper.h"
 
 namespace blocksim {

@@ -18,7 +18,7 @@ blocksim_library(NAME renderer
     stroke.cc
     text.cc
     ticks.cc
-  DEPS blocksim::core
+  DEPS blocksim::base
   PRIVATE_DEPS PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
 
 # A 2x2 example figure (step responses, a sharp peak with an inset), written to the given path.

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include FT_FREETYPE_H
 
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim::renderer {
 namespace {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <cstring>
 
-#include "core/errors.h"
+#include "core/base/errors.h"
 #include "renderer/stroke.h"
 
 namespace blocksim::renderer {

@@ -2,7 +2,7 @@
 
 #include <png.h>
 
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim::renderer {
 

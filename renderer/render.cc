@@ -2,7 +2,7 @@
 
 #include <cstdlib>
 
-#include "core/atomic_file.h"
+#include "core/base/atomic_file.h"
 #include "renderer/font.h"
 #include "renderer/gl_canvas.h"
 #include "renderer/layout.h"

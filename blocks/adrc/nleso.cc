@@ -3,73 +3,80 @@
 #include <cmath>
 
 #include "blocks/adrc/fal.h"
-#include "blocks/parameter_rules.h"
+#include "blocks/parameter_checks.h"
+#include "core/base/numbers.h"
 
 namespace blocksim {
 namespace {
 
-constexpr ParameterRules kRules("Nleso");
-
-NlesoSettings FromParameters(const Parameters& p) {
-  NlesoSettings s;
-  static_cast<EsoSettings&>(s) = ExtendedStateObserver::CommonSettings(p);
-  s.c = p.GetVector("c");
-  s.K_alpha = p.GetNumber("K_alpha");
-  s.alpha = p.GetNumber("alpha");
-  s.K_beta = p.GetNumber("K_beta");
-  s.beta_exponent = p.GetNumber("beta_exponent");
-  return s;
+const ParameterTable<NlesoSettings>& Table() {
+  static const ParameterTable<NlesoSettings> table("Nleso", [] {
+    auto fields = EsoFields<NlesoSettings>("C(n+1, i) w0^(i-1), eq. (10)");
+    fields.push_back(Field("c", &NlesoSettings::c, "",
+                           "weights c_1..c_n+1 of g_i, decreasing (eq. 11)")
+                         .Rule(Positive())
+                         .Required());
+    fields.push_back(Field("K_alpha", &NlesoSettings::K_alpha, "",
+                           "gain of the |x|^alpha sgn(x) term")
+                         .Rule(NonNegative())
+                         .Required());
+    fields.push_back(Field("alpha", &NlesoSettings::alpha, "",
+                           "exponent of the K_alpha term (below 1 in the paper)")
+                         .Rule(Positive())
+                         .Required());
+    fields.push_back(
+        Field("K_beta", &NlesoSettings::K_beta, "", "gain of the |x|^beta x term")
+            .Rule(NonNegative()));
+    fields.push_back(Field("beta_exponent", &NlesoSettings::beta_exponent, "",
+                           "the exponent beta of the K_beta term (eq. 11)")
+                         .Rule(NonNegative()));
+    return fields;
+  }());
+  return table;
 }
 
 }  // namespace
 
 Nleso::Nleso(const NlesoSettings& s)
-    : ExtendedStateObserver(kRules, s, &Nleso::BandwidthGain),
-      w0_(kRules.Positive("w0", s.w0)),
-      beta_c_(order() + 1),
-      K_alpha_(kRules.NonNegative("K_alpha", s.K_alpha)),
-      alpha_(kRules.Positive("alpha", s.alpha)),
-      K_beta_(kRules.NonNegative("K_beta", s.K_beta)),
-      beta_exponent_(kRules.NonNegative("beta_exponent", s.beta_exponent)) {
-  kRules.Size("c", s.c.size(), order() + 1,
-              "order + 1 = " + std::to_string(order() + 1) +
-                  " weights; the default is the paper's, for order 2");
-  for (int i = 0; i <= order(); ++i) beta_c_[i] = beta()[i] * kRules.Positive("c", s.c[i]);
+    : ExtendedStateObserver(Table().block_type(), Table().Check(s), &Nleso::BandwidthGain),
+      settings_(s),
+      beta_c_(order() + 1) {
+  if (!(s.w0 > 0)) {
+    FailParameter(type(), "w0", "must be positive (g_i is evaluated at w0 e), got " +
+                                    FormatNumber(s.w0));
+  }
+  CheckSize(type(), "c", s.c.size(), order() + 1,
+            "order + 1 = " + std::to_string(order() + 1) + " weights");
+  for (int i = 0; i <= order(); ++i) beta_c_[i] = beta()[i] * s.c[i];
 }
-
-Nleso::Nleso(const Parameters& parameters)
-    : Nleso(FromParameters(BlockRegistry::Complete(Describe(), parameters))) {}
 
 double Nleso::BandwidthGain(int n, int i, double w0) {
   return Binomial(n + 1, i) * std::pow(w0, i - 1);
 }
 
 double Nleso::G(double x) const {
-  return K_alpha_ * SignedPower(x, alpha_) + K_beta_ * std::pow(std::abs(x), beta_exponent_) * x;
+  return settings_.K_alpha * SignedPower(x, settings_.alpha) +
+         settings_.K_beta * std::pow(std::abs(x), settings_.beta_exponent) * x;
 }
 
-void Nleso::Injection(double e, VectorRef injection) const { injection = beta_c_ * G(w0_ * e); }
+void Nleso::Injection(double e, VectorRef injection) const {
+  injection = beta_c_ * G(settings_.w0 * e);
+}
 
 BlockType Nleso::Describe() {
-  const NlesoSettings d;
-  std::vector<ParameterSpec> specs = CommonSpecs("C(n+1, i) w0^(i-1), eq. (10)");
-  specs.push_back(Vector("c", d.c, "", "weights c_1..c_n+1 of g_i, decreasing (eq. 11)"));
-  specs.push_back(Number("K_alpha", d.K_alpha, "", "gain of the |x|^alpha sgn(x) term"));
-  specs.push_back(
-      Number("alpha", d.alpha, "", "exponent of the K_alpha term (below 1 in the paper)"));
-  specs.push_back(Number("K_beta", d.K_beta, "", "gain of the |x|^beta x term"));
-  specs.push_back(Number("beta_exponent", d.beta_exponent, "",
-                         "the exponent beta of the K_beta term (eq. 11)"));
-  return {"Nleso",
-          "adrc",
-          "the paper's nonlinear extended state observer of order n, with saturation-like g_i",
-          "xhat_i' = xhat_{i+1} + beta_i g_i(w0 e),  i < n,  e = y - xhat1   (10), (36)\n"
-          "xhat_n' = xhat_{n+1} + b0 u + beta_n g_n(w0 e)\n"
-          "xhat_{n+1}' = beta_{n+1} g_{n+1}(w0 e)\n"
-          "g_i(x) = c_i (K_alpha |x|^alpha sgn(x) + K_beta |x|^beta x)   (11)\n"
-          "beta_i = C(n+1, i) w0^(i-1) unless given",
-          std::move(specs),
-          [](const Parameters& p) { return std::make_unique<Nleso>(p); }};
+  return DescribeBlock<Nleso>(
+      Table(), BlockCategory::kAdrc,
+      "the paper's nonlinear extended state observer of order n, with saturation-like g_i",
+      "xhat_i' = xhat_{i+1} + beta_i g_i(w0 e),  i < n,  e = y - xhat1   (10), (36)\n"
+      "xhat_n' = xhat_{n+1} + b0 u + beta_n g_n(w0 e)\n"
+      "xhat_{n+1}' = beta_{n+1} g_{n+1}(w0 e)\n"
+      "g_i(x) = c_i (K_alpha |x|^alpha sgn(x) + K_beta |x|^beta x)   (11)\n"
+      "beta_i = C(n+1, i) w0^(i-1) unless given",
+      {{"w0", 35.0},
+       {"b0", 1.75512},
+       {"c", std::vector<double>{0.5, 0.125, 0.0625}},
+       {"K_alpha", 0.99927},
+       {"alpha", 0.301361}});
 }
 
 }  // namespace blocksim

@@ -10,32 +10,31 @@
 //
 // g_i is odd with g_i(0) = 0 and continuous (|x|^alpha sgn(x) has an infinite slope at 0 for
 // alpha < 1 but no jump), so the observer needs no zero crossing. With alpha = 1, K_beta = 0 and
-// c_i K_alpha = 1 it is the Leso with beta_i = a_i w0^i. The defaults are the paper's (Section 6):
-// n = 2, w0 = 35, beta = (3, 105, 1225), c = (0.5, 0.125, 0.0625), K_alpha = 0.99927 (printed
-// "K_it"), alpha = 0.301361, K_beta = 0.38, beta = 0.305151; the exponent beta is the parameter
-// beta_exponent here, since beta names the gains.
+// c_i K_alpha = 1 it is the Leso with beta_i = a_i w0^i. The exponent beta is the parameter
+// beta_exponent here, since beta names the gains. The paper's set (Section 6: n = 2, w0 = 35,
+// c = (0.5, 0.125, 0.0625), K_alpha = 0.99927 (printed "K_it"), alpha = 0.301361, K_beta = 0.38,
+// beta = 0.305151) is in models/eadrc_nleso.xml; the library has no defaults for the shape of g.
 //
 // Ports: inputs y, u; output xhat (width n + 1) from the state only (extended_state_observer.h).
 
 #include <vector>
 
 #include "blocks/adrc/extended_state_observer.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
 struct NlesoSettings : EsoSettings {
-  std::vector<double> c = {0.5, 0.125, 0.0625};  // c_1 .. c_{n+1}
-  double K_alpha = 0.99927;
-  double alpha = 0.301361;
-  double K_beta = 0.38;
-  double beta_exponent = 0.305151;
+  std::vector<double> c = {};  // c_1 .. c_{n+1}
+  double K_alpha = std::numeric_limits<double>::quiet_NaN();
+  double alpha = std::numeric_limits<double>::quiet_NaN();
+  double K_beta = 0;
+  double beta_exponent = 0;
 };
 
 class Nleso final : public ExtendedStateObserver {
  public:
   explicit Nleso(const NlesoSettings& settings);
-  explicit Nleso(const Parameters& parameters);
   static BlockType Describe();
 
   // beta_i = C(n + 1, i) w0^(i - 1), eq. (10).
@@ -48,9 +47,8 @@ class Nleso final : public ExtendedStateObserver {
   void Injection(double e, VectorRef injection) const override;
 
  private:
-  double w0_;
+  NlesoSettings settings_;
   Eigen::VectorXd beta_c_;  // beta_i c_i
-  double K_alpha_, alpha_, K_beta_, beta_exponent_;
 };
 
 }  // namespace blocksim

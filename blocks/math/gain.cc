@@ -1,33 +1,31 @@
 #include "blocks/math/gain.h"
 
-#include "blocks/parameter_checks.h"
-
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "Gain";
+const ParameterTable<GainSettings>& Table() {
+  static const ParameterTable<GainSettings> table(
+      "Gain", {Field("k", &GainSettings::k, "", "the gain"),
+               Field("width", &GainSettings::width, "", "the width of u and y").Rule(AtLeast(1))});
+  return table;
+}
 
 }  // namespace
 
-Gain::Gain(double k, int width) : Block(kType), k_(k) {
-  DeclareInput("u", CheckWidth(kType, width));
-  DeclareOutput("y", width, "", Feedthrough::All());
+Gain::Gain(const GainSettings& settings)
+    : Block(Table().block_type()),
+      settings_(Table().Check(settings)),
+      u_(DeclareInput("u", settings_.width)) {
+  DeclareOutput("y", settings_.width, "", Feedthrough::All());
 }
 
-Gain::Gain(const Parameters& parameters)
-    : Gain(parameters.GetNumber("k"), parameters.GetInteger("width")) {}
-
 BlockType Gain::Describe() {
-  return {kType,
-          "math",
-          "Multiplies its input by a constant.",
-          "y = k * u",
-          {Number("k", 1.0, "", "the gain"), Integer("width", 1, "the width of u and y")},
-          [](const Parameters& p) { return std::make_unique<Gain>(p); }};
+  return DescribeBlock<Gain>(Table(), BlockCategory::kMath, "Multiplies its input by a constant.",
+                             "y = k * u");
 }
 
 void Gain::CalcOutput(int, const Context& context, VectorRef output) const {
-  output = k_ * context.input(0);
+  output = settings_.k * context.input(u_);
 }
 
 }  // namespace blocksim

@@ -6,23 +6,27 @@
 // Ports: input u (width n, any unit) -> output y (width n, any unit; feedthrough from u).
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct GainSettings {
+  double k = 1;   // the gain
+  int width = 1;  // n
+};
+
 class Gain final : public Block {
  public:
-  explicit Gain(double k, int width = 1);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Gain(const Parameters& parameters);
+  explicit Gain(const GainSettings& settings);
   static BlockType Describe();
 
-  double k() const { return k_; }
+  double k() const { return settings_.k; }
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
 
  private:
-  double k_;
+  GainSettings settings_;
+  int u_;
 };
 
 }  // namespace blocksim

@@ -1,7 +1,7 @@
 #include "blocks/nonlinear/saturation.h"
 
 #include "blocks/parameter_checks.h"
-#include "core/numbers.h"
+#include "core/base/numbers.h"
 
 namespace blocksim {
 namespace {

@@ -3,13 +3,21 @@
 #include <cmath>
 #include <random>
 
-#include "blocks/parameter_checks.h"
-#include "core/numbers.h"
-
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "GaussianNoise";
+const ParameterTable<GaussianNoiseSettings>& Table() {
+  using S = GaussianNoiseSettings;
+  static const ParameterTable<S> table(
+      "GaussianNoise",
+      {Field("mean", &S::mean, "", "the mean of the values"),
+       Field("variance", &S::variance, "", "the variance of the values (0 gives the mean)")
+           .Rule(NonNegative()),
+       Field("seed", &S::seed, "", "selects the sequence; equal seeds give equal sequences"),
+       Field("period", &S::period, "s", "the time between draws").Rule(Positive()),
+       Field("offset", &S::offset, "s", "the time of the first draw").Rule(NonNegative())});
+  return table;
+}
 
 // The SplitMix64 finaliser (Steele, Lea and Flood, 2014): a bijection on 64-bit words in which
 // every output bit depends on every input bit, so neighbouring (seed, index) pairs seed unrelated
@@ -20,49 +28,28 @@ std::uint64_t Mix(std::uint64_t z) {
   return z ^ (z >> 31);
 }
 
-double CheckVariance(double variance) {
-  if (!(variance >= 0) || !std::isfinite(variance)) {
-    FailParameter(kType, "variance",
-                  "must be non-negative and finite, got " + FormatNumber(variance));
-  }
-  return variance;
-}
-
 }  // namespace
 
-GaussianNoise::GaussianNoise(double mean, double variance, double period, std::int64_t seed,
-                             double offset)
-    : Block(kType),
-      mean_(mean),
-      standard_deviation_(std::sqrt(CheckVariance(variance))),
-      seed_(seed) {
+GaussianNoise::GaussianNoise(const GaussianNoiseSettings& settings)
+    : Block(Table().block_type()),
+      settings_(Table().Check(settings)),
+      standard_deviation_(std::sqrt(settings_.variance)) {
   DeclareOutput("y", 1, "", Feedthrough::None());
-  DeclareDiscreteState(Eigen::Vector2d(mean, 0), CheckSampleTime(kType, period, offset),
+  DeclareDiscreteState(Eigen::Vector2d(settings_.mean, 0), {settings_.period, settings_.offset},
                        {"value", "count"});
 }
 
-GaussianNoise::GaussianNoise(const Parameters& parameters)
-    : GaussianNoise(parameters.GetNumber("mean"), parameters.GetNumber("variance"),
-                    parameters.GetNumber("period"), parameters.GetInteger("seed"),
-                    parameters.GetNumber("offset")) {}
-
 BlockType GaussianNoise::Describe() {
-  return {kType,
-          "sources",
-          "Normally distributed values drawn at sample hits and held in between, reproducible "
-          "from a seed.",
-          "at t_k = offset + k * period: y = mean + sqrt(variance) * z_k, z_k ~ N(0, 1) a "
-          "function of (seed, k); held until t_(k+1); y = mean before the first hit",
-          {Number("mean", 0.0, "", "the mean of the values"),
-           Number("variance", 1.0, "", "the variance of the values (0 gives the mean)"),
-           Integer("seed", 0, "selects the sequence; equal seeds give equal sequences"),
-           Number("period", 0.1, "s", "the time between draws"),
-           Number("offset", 0.0, "s", "the time of the first draw")},
-          [](const Parameters& p) { return std::make_unique<GaussianNoise>(p); }};
+  return DescribeBlock<GaussianNoise>(
+      Table(), BlockCategory::kSources,
+      "Normally distributed values drawn at sample hits and held in between, reproducible "
+      "from a seed.",
+      "at t_k = offset + k * period: y = mean + sqrt(variance) * z_k, z_k ~ N(0, 1) a "
+      "function of (seed, k); held until t_(k+1); y = mean before the first hit");
 }
 
-double GaussianNoise::StandardNormal(std::int64_t seed, std::uint64_t index) {
-  std::mt19937_64 engine(Mix(Mix(static_cast<std::uint64_t>(seed)) + index));
+double GaussianNoise::StandardNormal(std::uint64_t seed, std::uint64_t index) {
+  std::mt19937_64 engine(Mix(Mix(seed) + index));
   return std::normal_distribution<double>(0.0, 1.0)(engine);
 }
 
@@ -72,8 +59,9 @@ void GaussianNoise::CalcOutput(int, const Context& context, VectorRef output) co
 
 void GaussianNoise::CalcDiscreteUpdate(const Context& context, VectorRef next_state) const {
   const double count = context.discrete_state()[1];
-  next_state[0] =
-      mean_ + standard_deviation_ * StandardNormal(seed_, static_cast<std::uint64_t>(count));
+  next_state[0] = settings_.mean + standard_deviation_ *
+                                       StandardNormal(settings_.seed,
+                                                      static_cast<std::uint64_t>(count));
   next_state[1] = count + 1;
 }
 

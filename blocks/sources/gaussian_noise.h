@@ -14,28 +14,32 @@
 #include <cstdint>
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct GaussianNoiseSettings {
+  double mean = 0;
+  double variance = 1;
+  std::uint64_t seed = 0;
+  double period = 0.1;  // [s]
+  double offset = 0;    // [s]
+};
+
 class GaussianNoise final : public Block {
  public:
-  GaussianNoise(double mean, double variance, double period, std::int64_t seed = 0,
-                double offset = 0);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit GaussianNoise(const Parameters& parameters);
+  explicit GaussianNoise(const GaussianNoiseSettings& settings);
   static BlockType Describe();
 
   // The standard normal draw z_k for sample `index` of the sequence `seed`.
-  static double StandardNormal(std::int64_t seed, std::uint64_t index);
+  static double StandardNormal(std::uint64_t seed, std::uint64_t index);
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcDiscreteUpdate(const Context& context, VectorRef next_state) const override;
 
  private:
-  double mean_;
+  GaussianNoiseSettings settings_;
   double standard_deviation_;
-  std::int64_t seed_;
 };
 
 }  // namespace blocksim

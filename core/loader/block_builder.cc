@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/join_names.h"
+#include "core/base/join_names.h"
 #include "core/loader/seed.h"
 
 namespace blocksim {
@@ -21,16 +21,16 @@ ParameterValue Evaluate(const ParameterSpec& spec, const Argument& argument, con
       return argument.text;
     case ParameterKind::kVector:
       return EvaluateVector(argument.text, scope, origin, what);
+    case ParameterKind::kSeed:
+      // A literal seed is read exactly over the whole 64-bit range; an expression (a model
+      // parameter) must come to a whole number, which the registry checks.
+      if (const auto seed = ParseSeed(argument.text)) return *seed;
+      break;
     case ParameterKind::kNumber:
     case ParameterKind::kInteger:
       break;
   }
   return EvaluateNumber(argument.text, scope, origin, what);
-}
-
-ParameterValue SeedValue(const ParameterSpec& spec, std::uint64_t seed) {
-  if (spec.kind == ParameterKind::kText) return std::to_string(seed);
-  return static_cast<double>(seed);  // below 10^9, so exact
 }
 
 }  // namespace
@@ -57,8 +57,10 @@ BuiltBlock BuildBlock(const BlockSpec& spec, const std::string& full_name, const
     given.Set(argument.name, Evaluate(*parameter, argument, scope, spec.origin,
                                       block + ": parameter '" + argument.name + "'"));
   }
-  if (const ParameterSpec* seed = FindSpec(*type, "seed"); seed && !given.Has("seed")) {
-    given.Set("seed", SeedValue(*seed, DeriveBlockSeed(run_seed, full_name)));
+  for (const ParameterSpec& parameter : type->parameters) {
+    if (parameter.kind == ParameterKind::kSeed && !given.Has(parameter.name)) {
+      given.Set(parameter.name, DeriveBlockSeed(run_seed, full_name + "." + parameter.name));
+    }
   }
   try {
     Parameters complete = BlockRegistry::Complete(*type, given);

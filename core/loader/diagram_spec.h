@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "core/errors.h"
+#include "core/base/errors.h"
 #include "core/loader/loaded_diagram.h"
 #include "core/simulator_config.h"
 

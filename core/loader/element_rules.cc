@@ -3,8 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "core/join_names.h"
-#include "core/numbers.h"
+#include "core/base/join_names.h"
+#include "core/base/numbers.h"
 
 namespace blocksim {
 namespace {

@@ -6,8 +6,8 @@
 #include <cctype>
 #include <cmath>
 
-#include "core/join_names.h"
-#include "core/numbers.h"
+#include "core/base/join_names.h"
+#include "core/base/numbers.h"
 
 namespace blocksim {
 namespace {

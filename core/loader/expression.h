@@ -13,7 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim {
 

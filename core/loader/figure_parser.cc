@@ -5,7 +5,7 @@
 #include <cctype>
 #include <string_view>
 
-#include "core/join_names.h"
+#include "core/base/join_names.h"
 #include "core/loader/element_rules.h"
 
 namespace blocksim {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/diagram.h"
-#include "core/errors.h"
+#include "core/base/errors.h"
 #include "core/parameters.h"
 #include "core/simulator_config.h"
 

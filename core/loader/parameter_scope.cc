@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <optional>
 
-#include "core/join_names.h"
+#include "core/base/join_names.h"
 
 namespace blocksim {
 namespace {

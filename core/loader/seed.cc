@@ -16,8 +16,7 @@ std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash) {
 std::uint64_t DeriveBlockSeed(std::uint64_t run_seed, std::string_view full_name) {
   char seed_bytes[8];
   for (int i = 0; i < 8; ++i) seed_bytes[i] = static_cast<char>((run_seed >> (8 * i)) & 0xFF);
-  const std::uint64_t hash = Fnv1a64(full_name, Fnv1a64(std::string_view(seed_bytes, 8)));
-  return hash % 1000000000ull;
+  return Fnv1a64(full_name, Fnv1a64(std::string_view(seed_bytes, 8)));
 }
 
 std::optional<std::uint64_t> ParseSeed(std::string_view text) {

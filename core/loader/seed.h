@@ -1,12 +1,10 @@
 #pragma once
-// Seeds for blocks whose `seed` parameter a diagram leaves unset. The seed is mixed from the
-// run's seed and the block's full name, so two noise sources draw independent sequences while
-// the same run seed always gives the same seeds, on every platform (std::hash guarantees
-// neither).
+// Seeds for blocks whose seed parameters a diagram leaves unset. A seed is mixed from the run's
+// seed and the parameter's full name ("drive/noise.seed"), so two noise sources draw
+// independent sequences while the same run seed always gives the same seeds, on every platform
+// (std::hash guarantees neither).
 //
-//   seed = FNV-1a-64(run_seed as 8 little-endian bytes, then the full name) mod 10^9
-//
-// The modulus keeps the seed a whole number that an Integer parameter accepts.
+//   seed = FNV-1a-64(run_seed as 8 little-endian bytes, then the full name)
 
 #include <cstdint>
 #include <optional>
@@ -19,6 +17,7 @@ inline constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
 // 64-bit FNV-1a of `bytes`, continuing from `hash`.
 std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash = kFnvOffsetBasis);
 
+// `full_name` names the parameter: the block's full name, '.', the parameter's name.
 std::uint64_t DeriveBlockSeed(std::uint64_t run_seed, std::string_view full_name);
 
 // A run seed as written in a diagram or on the command line: a whole number in [0, 2^64) with

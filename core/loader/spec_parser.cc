@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
-#include "core/join_names.h"
+#include "core/base/join_names.h"
 #include "core/loader/element_rules.h"
 #include "core/loader/expression.h"
 #include "core/loader/figure_parser.h"

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "core/eigen_types.h"
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim::testing {
 

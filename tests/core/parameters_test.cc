@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "core/block_registry.h"
-#include "core/numbers.h"
+#include "core/base/numbers.h"
 
 namespace blocksim {
 namespace {

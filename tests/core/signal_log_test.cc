@@ -7,9 +7,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/atomic_file.h"
-#include "core/errors.h"
-#include "core/numbers.h"
+#include "core/base/atomic_file.h"
+#include "core/base/errors.h"
+#include "core/base/numbers.h"
 #include "core/signal_log.h"
 
 namespace blocksim {

@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "blocks/sinks/iae.h"
-#include "blocks/sinks/ise.h"
-#include "blocks/sinks/isu.h"
-#include "blocks/sinks/itae.h"
+#include "blocks/indices/iae.h"
+#include "blocks/indices/ise.h"
+#include "blocks/indices/isu.h"
+#include "blocks/indices/itae.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 

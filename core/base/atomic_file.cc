@@ -1,4 +1,4 @@
-#include "core/atomic_file.h"
+#include "core/base/atomic_file.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -6,7 +6,7 @@
 #include <system_error>
 #include <unistd.h>
 
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim {
 namespace {

@@ -1,4 +1,4 @@
-#include "blocks/sinks/iae.h"
+#include "blocks/indices/iae.h"
 
 #include <cmath>
 

@@ -1,20 +1,20 @@
-#include "blocks/sinks/performance_index.h"
+#include "blocks/indices/performance_index.h"
 
 #include <cmath>
 
-#include "blocks/parameter_rules.h"
-#include "core/numbers.h"
+#include "core/base/numbers.h"
+#include "core/parameter_rule.h"
 
 namespace blocksim {
 
-PerformanceIndex::PerformanceIndex(const ParameterRules& rules, const IndexWindow& window)
-    : Block(rules.block_type()), window_(window), has_stop_(std::isfinite(window.t_stop)) {
-  rules.Finite("t_start", window.t_start);
+PerformanceIndex::PerformanceIndex(const std::string& type, const IndexWindow& window)
+    : Block(type), window_(window), has_stop_(std::isfinite(window.t_stop)) {
   if (!(window.t_stop > window.t_start)) {
-    rules.Fail("t_stop", "must be later than t_start = " + FormatNumber(window.t_start) + ", got " +
-                             FormatNumber(window.t_stop));
+    FailParameter(type, "t_stop",
+                  "must be later than t_start = " + FormatNumber(window.t_start) + ", got " +
+                      FormatNumber(window.t_stop));
   }
-  DeclareOutput("J", 1, "", Feedthrough::None());
+  DeclareOutput("J", 1, "", Feedthrough::None(), OutputRole::kPerformanceIndex);
   DeclareContinuousState(Eigen::VectorXd::Zero(1), {"J"});
   DeclareZeroCrossings(has_stop_ ? 2 : 1);
 }
@@ -37,16 +37,6 @@ double PerformanceIndex::NextTimeEvent(double time) const {
   if (time < window_.t_start) return window_.t_start;
   if (time < window_.t_stop) return window_.t_stop;
   return kNever;
-}
-
-std::vector<ParameterSpec> PerformanceIndex::WindowSpecs() {
-  const IndexWindow d;
-  return {Number("t_start", d.t_start, "s", "integrate from this time on"),
-          Number("t_stop", d.t_stop, "s", "integrate until this time; inf: to the end")};
-}
-
-IndexWindow PerformanceIndex::WindowFrom(const Parameters& p) {
-  return {p.GetNumber("t_start"), p.GetNumber("t_stop")};
 }
 
 }  // namespace blocksim

@@ -9,26 +9,32 @@
 // decide whether the integrand is on: a solver stage evaluated exactly at an edge then belongs
 // to the step it is part of, which the live time alone cannot tell.
 //
-// Ports: output J (the running value) from the state only; inputs are each index's.
+// Ports: output J (the running value; a performance index, OutputRole::kPerformanceIndex) from
+// the state only; inputs are each index's.
 
 #include <vector>
 
 #include "core/block.h"
-#include "core/parameters.h"
+#include "core/parameter_table.h"
 
 namespace blocksim {
-
-class ParameterRules;
 
 struct IndexWindow {
   double t_start = 0;      // [s]
   double t_stop = kNever;  // [s]; infinity: no end
 };
 
+// The window's fields, which every index's table holds.
+template <class Settings>
+std::vector<ParameterField<Settings>> WindowFields() {
+  return {Field<Settings>("t_start", &IndexWindow::t_start, "s", "integrate from this time on"),
+          Field<Settings>("t_stop", &IndexWindow::t_stop, "s",
+                          "integrate until this time; inf: to the end")
+              .Rule(NotNan())};
+}
+
 class PerformanceIndex : public Block {
  public:
-  static constexpr int kValue = 0;  // output J
-
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcDerivatives(const Context& context, VectorRef derivatives) const override;
   void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
@@ -37,11 +43,9 @@ class PerformanceIndex : public Block {
   // f: the integrand inside the window.
   virtual double Integrand(const Context& context) const = 0;
 
-  static std::vector<ParameterSpec> WindowSpecs();
-  static IndexWindow WindowFrom(const Parameters& parameters);
-
  protected:
-  PerformanceIndex(const ParameterRules& rules, const IndexWindow& window);
+  // `window` has been checked by the index's table; t_stop after t_start is checked here.
+  PerformanceIndex(const std::string& type, const IndexWindow& window);
 
  private:
   IndexWindow window_;

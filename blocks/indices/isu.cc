@@ -1,4 +1,4 @@
-#include "blocks/sinks/isu.h"
+#include "blocks/indices/isu.h"
 
 #include "blocks/parameter_rules.h"
 

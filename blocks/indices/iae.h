@@ -8,7 +8,7 @@
 // Ports: inputs r (reference) and y (output); output J from the state only
 // (performance_index.h).
 
-#include "blocks/sinks/performance_index.h"
+#include "blocks/indices/performance_index.h"
 #include "core/block_registry.h"
 
 namespace blocksim {

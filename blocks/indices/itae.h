@@ -9,21 +9,21 @@
 // Ports: inputs r (reference) and y (output); output J from the state only
 // (performance_index.h).
 
-#include "blocks/sinks/performance_index.h"
-#include "core/block_registry.h"
+#include "blocks/indices/performance_index.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
 class Itae final : public PerformanceIndex {
  public:
-  static constexpr int kReference = 0;  // input r
-  static constexpr int kOutput = 1;     // input y
-
   explicit Itae(const IndexWindow& window = {});
-  explicit Itae(const Parameters& parameters);
   static BlockType Describe();
 
   double Integrand(const Context& context) const override;
+
+ private:
+  int reference_;
+  int output_;
 };
 
 }  // namespace blocksim

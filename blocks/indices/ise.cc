@@ -1,4 +1,4 @@
-#include "blocks/sinks/ise.h"
+#include "blocks/indices/ise.h"
 
 #include "blocks/parameter_rules.h"
 
