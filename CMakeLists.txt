@@ -10,9 +10,10 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# A project that adds blocksim as a subdirectory gets the libraries only, unless it asks.
 option(BLOCKSIM_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
-option(BLOCKSIM_BUILD_TESTS "Build the tests" ON)
-option(BLOCKSIM_BUILD_BENCH "Build the benchmarks" ON)
+option(BLOCKSIM_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(BLOCKSIM_BUILD_BENCH "Build the benchmarks (scripts/build.sh turns this on)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(BlocksimTargets)
@@ -36,6 +37,7 @@ add_subdirectory(apps)
 
 if(BLOCKSIM_BUILD_TESTS)
   find_package(GTest REQUIRED)
+  find_package(Threads REQUIRED)
   enable_testing()
   add_subdirectory(tests)
 endif()

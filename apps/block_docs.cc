@@ -1,7 +1,6 @@
 #include "apps/block_docs.h"
 
 #include <algorithm>
-#include <map>
 #include <memory>
 #include <sstream>
 
@@ -11,23 +10,19 @@
 namespace blocksim {
 namespace {
 
-// Categories in the order a reader meets them in a diagram; others follow alphabetically.
-const std::vector<std::string> kCategoryOrder = {"sources", "math",   "nonlinear", "discrete",
-                                                 "adrc",    "plants", "indices",   "sinks"};
-
-std::vector<std::pair<std::string, std::vector<const BlockType*>>> ByCategory(
+// The registered types by category, in the order of AllBlockCategories(); empty categories are
+// left out.
+std::vector<std::pair<BlockCategory, std::vector<const BlockType*>>> ByCategory(
     const BlockRegistry& registry) {
-  std::map<std::string, std::vector<const BlockType*>> groups;
-  for (const BlockType* type : registry.All()) groups[type->category].push_back(type);
-  std::vector<std::pair<std::string, std::vector<const BlockType*>>> ordered;
-  for (const std::string& category : kCategoryOrder) {
-    if (auto group = groups.find(category); group != groups.end()) {
-      ordered.emplace_back(category, std::move(group->second));
-      groups.erase(group);
+  std::vector<std::pair<BlockCategory, std::vector<const BlockType*>>> groups;
+  for (BlockCategory category : AllBlockCategories()) {
+    std::vector<const BlockType*> types;
+    for (const BlockType* type : registry.All()) {
+      if (type->category == category) types.push_back(type);
     }
+    if (!types.empty()) groups.emplace_back(category, std::move(types));
   }
-  for (auto& [category, types] : groups) ordered.emplace_back(category, std::move(types));
-  return ordered;
+  return groups;
 }
 
 struct Table {
@@ -142,14 +137,29 @@ std::vector<std::string> StateLines(const Block& block) {
   return lines;
 }
 
-Table ParameterTable(const BlockType& type) {
-  Table table{{"parameter", "kind", "default", "unit", "description"}, {}};
+// The rule reads as a predicate ("must be positive and finite"); under the column "must be" it
+// is shown without those words.
+std::string RuleCell(const std::string& rule) {
+  const std::string prefix = "must be ";
+  return rule.starts_with(prefix) ? rule.substr(prefix.size()) : rule;
+}
+
+Table ParameterSpecTable(const BlockType& type) {
+  Table table{{"parameter", "kind", "default", "unit", "must be", "tunable", "description"}, {}};
   for (const ParameterSpec& spec : type.parameters) {
     table.rows.push_back({spec.name, ToString(spec.kind),
                           spec.default_value ? ToString(*spec.default_value) : "required",
-                          spec.unit, spec.help});
+                          spec.unit, RuleCell(spec.rule), spec.tunable ? "yes" : "no", spec.help});
   }
   return table;
+}
+
+// "w0 = 35, b0 = 1.75512".
+std::string ExampleLine(const Parameters& example) {
+  std::vector<std::string> values;
+  for (const auto& [name, value] : example.entries())
+    values.push_back(name + " = " + ToString(value));
+  return Join(values, ", ");
 }
 
 std::string RequiredParameters(const BlockType& type) {
@@ -165,7 +175,9 @@ std::string RequiredParameters(const BlockType& type) {
 std::string ListBlockTypes(const BlockRegistry& registry) {
   Table table{{"type", "category", "summary"}, {}};
   for (const auto& [category, types] : ByCategory(registry)) {
-    for (const BlockType* type : types) table.rows.push_back({type->name, category, type->summary});
+    for (const BlockType* type : types) {
+      table.rows.push_back({type->name, ToString(category), type->summary});
+    }
   }
   return FormatTable(table, DocStyle::kText, "");
 }
@@ -180,7 +192,7 @@ std::string DescribeBlockType(const BlockType& type, DocStyle style) {
   if (markdown) {
     out << "### " << type.name << "\n\n" << type.summary << '\n';
   } else {
-    out << type.name << " (" << type.category << ")\n" << indent << type.summary << '\n';
+    out << type.name << " (" << ToString(type.category) << ")\n" << indent << type.summary << '\n';
   }
 
   if (!type.equations.empty()) {
@@ -194,12 +206,13 @@ std::string DescribeBlockType(const BlockType& type, DocStyle style) {
   std::unique_ptr<Block> block;
   std::string why_not;
   try {
-    block = type.make(BlockRegistry::Complete(type, {}));
+    block = type.make(BlockRegistry::Complete(type, type.example));
   } catch (const Error& error) {
     why_not = error.message();
   }
   if (block) {
-    heading("Ports (with the default parameters)");
+    heading(type.example.entries().empty() ? "Ports (with the default parameters)"
+                                           : "Ports (with the example parameters)");
     out << FormatTable(PortTable(*block), style, indent);
     heading("States");
     for (const std::string& line : StateLines(*block)) {
@@ -216,7 +229,13 @@ std::string DescribeBlockType(const BlockType& type, DocStyle style) {
   if (type.parameters.empty()) {
     out << indent << "none\n";
   } else {
-    out << FormatTable(ParameterTable(type), style, indent);
+    out << FormatTable(ParameterSpecTable(type), style, indent);
+  }
+
+  if (!type.example.entries().empty()) {
+    heading("Example");
+    out << indent << (markdown ? "`" + ExampleLine(type.example) + "`" : ExampleLine(type.example))
+        << '\n';
   }
   return out.str();
 }
@@ -228,21 +247,27 @@ std::string BlocksMarkdown(const BlockRegistry& registry) {
          "hand.\n"
          "After changing a block, regenerate it with `cmake --build <build dir> --target "
          "blocks_doc`.\n\n"
-         "Ports and states are those of a block built with its default parameters; widths that "
-         "follow a\n"
-         "parameter change with it. \"Feedthrough from\" lists the inputs an output reads at the "
-         "same\n"
-         "instant: an output with none depends on the block's state only.\n";
+         "Ports and states are those of a block built with its example parameters (its defaults "
+         "where it\n"
+         "has no example); widths that follow a parameter change with it. \"Feedthrough from\" "
+         "lists the\n"
+         "inputs an output reads at the same instant: an output with none depends on the block's "
+         "state\n"
+         "only. A parameter whose default is \"required\" has no neutral value and must be given; "
+         "\"must be\"\n"
+         "is the rule its value obeys; a tunable parameter may change from run to run without a "
+         "new\n"
+         "compile. The example gives working values for the required parameters.\n";
   const auto groups = ByCategory(registry);
   out << "\n## Contents\n\n";
   for (const auto& [category, types] : groups) {
     std::vector<std::string> names;
     for (const BlockType* type : types)
       names.push_back("[" + type->name + "](#" + Lower(type->name) + ")");
-    out << "- " << category << ": " << Join(names, ", ") << '\n';
+    out << "- " << ToString(category) << ": " << Join(names, ", ") << '\n';
   }
   for (const auto& [category, types] : groups) {
-    out << "\n## " << category << '\n';
+    out << "\n## " << ToString(category) << '\n';
     for (const BlockType* type : types)
       out << '\n' << DescribeBlockType(*type, DocStyle::kMarkdown);
   }

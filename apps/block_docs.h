@@ -1,8 +1,8 @@
 #pragma once
 // The block reference, generated from the registry: the listing of `blocksim blocks`, one block's
-// description (summary, equations, ports, states, zero crossings, parameters), and the whole of
-// docs/blocks.md, grouped by category. Ports and states are read from a block built with its
-// default parameters, so the reference cannot drift from the code.
+// description (summary, equations, ports, states, zero crossings, parameters with their rules,
+// example), and the whole of docs/blocks.md, grouped by category. Ports and states are read from
+// a block built with its example parameters, so the reference cannot drift from the code.
 
 #include <string>
 

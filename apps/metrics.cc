@@ -31,31 +31,26 @@ Json RunFacts(const Simulator& simulator, const RunOutcome& outcome) {
   return run;
 }
 
-Json BlockOutputs(const CompiledModel& model, int leaf, const Simulator& simulator) {
-  const Block& block = model.block(leaf);
-  auto port_value = [&](int port) {
-    const SignalSlot slot =
-        model.FindSignal(model.block_name(leaf) + "." + block.output_port(port).name);
-    if (slot.width == 1) return Json(simulator.SignalValue(slot));
-    Json elements = Json::array();
-    for (int e = 0; e < slot.width; ++e) elements.push_back(simulator.SignalValue(slot, e));
-    return elements;
-  };
-  if (block.num_outputs() == 1) return port_value(0);
-  Json ports = Json::object();
-  for (int port = 0; port < block.num_outputs(); ++port) {
-    ports[block.output_port(port).name] = port_value(port);
-  }
-  return ports;
-}
-
-Json Indices(const CompiledModel& model, const Simulator& simulator,
-             const BlockRegistry& registry) {
+// Keyed by block; a block with several index outputs has an object of port -> value.
+Json Indices(const CompiledModel& model, const Simulator& simulator) {
   Json indices = Json::object();
-  for (int leaf = 0; leaf < model.num_blocks(); ++leaf) {
-    const BlockType* type = registry.Find(model.block(leaf).type());
-    if (type && type->category == "indices") {
-      indices[model.block_name(leaf)] = BlockOutputs(model, leaf, simulator);
+  for (const auto& [leaf, port] : model.PerformanceIndexOutputs()) {
+    const SignalSlot slot = model.SlotOf(leaf, port);
+    const Json value = slot.width == 1 ? Json(simulator.SignalValue(slot)) : [&] {
+      Json elements = Json::array();
+      for (int e = 0; e < slot.width; ++e) elements.push_back(simulator.SignalValue(slot, e));
+      return elements;
+    }();
+    Json& entry = indices[model.block_name(leaf)];
+    int index_outputs = 0;
+    const Block& block = model.block(leaf);
+    for (int p = 0; p < block.num_outputs(); ++p) {
+      index_outputs += block.output_port(p).role == OutputRole::kPerformanceIndex;
+    }
+    if (index_outputs == 1) {
+      entry = value;
+    } else {
+      entry[block.output_port(port).name] = value;
     }
   }
   return indices;
@@ -86,15 +81,14 @@ Json SignalSummary(const SignalLog& log, size_t column) {
 }  // namespace
 
 Json MetricsJson(const LoadedDiagram& loaded, const CompiledModel& model,
-                 const Simulator& simulator, const BlockRegistry& registry,
-                 const RunOutcome& outcome) {
+                 const Simulator& simulator, const RunOutcome& outcome) {
   Json metrics;
   metrics["diagram"] = loaded.name;
   metrics["file"] = loaded.path;
   metrics["blocksim_version"] = kBlocksimVersion;
   metrics["seed"] = loaded.seed;
   metrics["run"] = RunFacts(simulator, outcome);
-  metrics["indices"] = Indices(model, simulator, registry);
+  metrics["indices"] = Indices(model, simulator);
   Json signals = Json::object();
   const SignalLog& log = simulator.log();
   for (size_t column = 0; column < log.columns(); ++column) {

@@ -3,9 +3,8 @@
 //   diagram, file, blocksim_version, seed,
 //   run      {solver, start, stop, step, [rtol, atol,] end_time, steps, rejected_steps, events,
 //             derivative_evaluations, wall_seconds}
-//   indices  {block full name: final output value} for every block of category "indices"
-//            (an object of port -> value, or an array, when the block has several outputs or
-//            elements),
+//   indices  {block full name: final value} of every output declared a performance index
+//            (an object of port -> value when a block has several, an array for a vector),
 //   signals  {column: {min, min_time, max, max_time, final}} for every logged column,
 //   error, error_time   only when the run failed part-way.
 // A failed run reports the counts up to the failure.
@@ -14,7 +13,6 @@
 #include <optional>
 #include <string>
 
-#include "core/block_registry.h"
 #include "core/loader/loaded_diagram.h"
 #include "core/simulator.h"
 
@@ -27,7 +25,7 @@ struct RunOutcome {
 };
 
 nlohmann::ordered_json MetricsJson(const LoadedDiagram& loaded, const CompiledModel& model,
-                                   const Simulator& simulator, const BlockRegistry& registry,
+                                   const Simulator& simulator,
                                    const RunOutcome& outcome);
 
 // Writes `metrics` as indented JSON, atomically.

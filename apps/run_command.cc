@@ -11,7 +11,6 @@
 #include "apps/figure_builder.h"
 #include "apps/metrics.h"
 #include "apps/progress_bar.h"
-#include "blocks/standard_blocks.h"
 #include "core/base/errors.h"
 #include "renderer/render.h"
 
@@ -61,7 +60,7 @@ void WriteOutputs(const PreparedDiagram& prepared, const RunOutcome& outcome, co
   const Simulator& simulator = prepared.simulator();
   simulator.log().WriteCsv((dir / "signals.csv").string());
   WriteMetrics(
-      MetricsJson(prepared.loaded(), prepared.model(), simulator, StandardBlocks(), outcome),
+      MetricsJson(prepared.loaded(), prepared.model(), simulator, outcome),
       (dir / "metrics.json").string());
   if (!outcome.error.empty()) {
     RemoveFigures(prepared.loaded().figures, dir);

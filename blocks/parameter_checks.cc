@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "core/base/errors.h"
 #include "core/base/numbers.h"
 
 namespace blocksim {
@@ -14,11 +13,6 @@ void CheckSize(const std::string& type, const std::string& name, std::size_t act
                   "needs " + std::to_string(expected) + " values (" + why + "), got " +
                       std::to_string(actual));
   }
-}
-
-int CheckWidth(const std::string& type, int width, const std::string& name) {
-  if (width < 1) FailParameter(type, name, "must be at least 1, got " + std::to_string(width));
-  return width;
 }
 
 std::vector<int> CheckWidths(const std::string& type, std::vector<int> widths,
@@ -63,16 +57,6 @@ Eigen::VectorXd BroadcastInitial(const std::string& type, const Eigen::VectorXd&
                       std::to_string(values.size()));
   }
   return values;
-}
-
-SampleTime CheckSampleTime(const std::string& type, double period, double offset) {
-  if (!(period > 0) || !std::isfinite(period)) {
-    FailParameter(type, "period", "must be positive and finite, got " + FormatNumber(period));
-  }
-  if (!(offset >= 0) || !std::isfinite(offset)) {
-    FailParameter(type, "offset", "must be non-negative and finite, got " + FormatNumber(offset));
-  }
-  return {period, offset};
 }
 
 std::vector<double> ParseOperators(const std::string& type, const std::string& text, char positive,

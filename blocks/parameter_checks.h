@@ -10,16 +10,12 @@
 
 #include "core/eigen_types.h"
 #include "core/parameter_rule.h"
-#include "core/port.h"
 
 namespace blocksim {
 
 // A vector parameter with exactly `expected` elements; `why` says where the count comes from.
 void CheckSize(const std::string& type, const std::string& name, std::size_t actual,
                std::size_t expected, const std::string& why);
-
-// A port width: at least 1.
-int CheckWidth(const std::string& type, int width, const std::string& name = "width");
 
 // One width per port: at least one port, each of width at least 1.
 std::vector<int> CheckWidths(const std::string& type, std::vector<int> widths,
@@ -39,10 +35,6 @@ Eigen::VectorXd CheckNonEmpty(const std::string& type, Eigen::VectorXd values,
 // An initial value for `size` elements: one value, used for every element, or exactly `size`.
 Eigen::VectorXd BroadcastInitial(const std::string& type, const Eigen::VectorXd& values, int size,
                                  const std::string& name);
-
-// Sample hits at offset + k * period: the period positive and finite, the offset at least 0.
-// The parameters are named "period" and "offset".
-SampleTime CheckSampleTime(const std::string& type, double period, double offset);
 
 // One factor per character of `text`: +1 for `positive`, -1 for `negative` (Sum's "+-",
 // Product's "*/"). At least one character; any other character is an error.

@@ -7,12 +7,12 @@
 #include "blocks/adrc/nleso.h"
 #include "blocks/adrc/nlsef.h"
 #include "blocks/adrc/sond.h"
-#include "blocks/plants/pmdc_motor.h"
-#include "blocks/plants/pmdc_motor_brunovsky.h"
 #include "blocks/indices/iae.h"
 #include "blocks/indices/ise.h"
 #include "blocks/indices/isu.h"
 #include "blocks/indices/itae.h"
+#include "blocks/plants/pmdc_motor.h"
+#include "blocks/plants/pmdc_motor_brunovsky.h"
 #include "blocks/standard_blocks.h"
 
 namespace blocksim {

@@ -9,9 +9,15 @@ install(TARGETS ${exported} EXPORT blocksimTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# Public headers only: the engine's internals (steppers, compilation passes) stay inside.
 foreach(dir core blocks renderer)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/blocksim/${dir}
-          FILES_MATCHING PATTERN "*.h")
+          FILES_MATCHING PATTERN "*.h"
+          PATTERN "stepper.h" EXCLUDE
+          PATTERN "flat_diagram.h" EXCLUDE
+          PATTERN "connection_resolver.h" EXCLUDE
+          PATTERN "execution_order.h" EXCLUDE
+          PATTERN "examples" EXCLUDE)
 endforeach()
 install(EXPORT blocksimTargets NAMESPACE blocksim:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/blocksim)
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/blocksimConfig.cmake.in

@@ -6,10 +6,14 @@ blocksim_library(NAME core
     block_registry.cc
     block_type.cc
     compiled_model.cc
+    connection_resolver.cc
     diagram.cc
+    execution_order.cc
+    flat_diagram.cc
     model_compiler.cc
     parameter_rule.cc
     parameters.cc
+    run_state.cc
     signal_log.cc
     simulator.cc
     simulator_config.cc

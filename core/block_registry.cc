@@ -53,19 +53,23 @@ bool FitsKind(const ParameterValue& value, ParameterKind kind) {
 
 void BlockRegistry::Add(BlockType type) {
   if (Find(type.name)) throw std::logic_error("block type '" + type.name + "' added twice");
-  types_.push_back(std::move(type));
+  types_.push_back(std::make_shared<const BlockType>(std::move(type)));
 }
 
 const BlockType* BlockRegistry::Find(const std::string& name) const {
-  for (const BlockType& type : types_) {
-    if (type.name == name) return &type;
+  return Share(name).get();
+}
+
+std::shared_ptr<const BlockType> BlockRegistry::Share(const std::string& name) const {
+  for (const auto& type : types_) {
+    if (type->name == name) return type;
   }
   return nullptr;
 }
 
 std::vector<const BlockType*> BlockRegistry::All() const {
   std::vector<const BlockType*> all;
-  for (const BlockType& type : types_) all.push_back(&type);
+  for (const auto& type : types_) all.push_back(type.get());
   std::sort(all.begin(), all.end(), [](const BlockType* a, const BlockType* b) {
     return std::pair(a->category, a->name) < std::pair(b->category, b->name);
   });
@@ -75,11 +79,11 @@ std::vector<const BlockType*> BlockRegistry::All() const {
 std::string BlockRegistry::ClosestName(const std::string& name) const {
   std::string best;
   size_t best_distance = std::string::npos;
-  for (const BlockType& type : types_) {
-    const size_t distance = EditDistance(name, type.name);
+  for (const auto& type : types_) {
+    const size_t distance = EditDistance(name, type->name);
     if (distance < best_distance) {
       best_distance = distance;
-      best = type.name;
+      best = type->name;
     }
   }
   return best;
@@ -119,12 +123,19 @@ Parameters BlockRegistry::Complete(const BlockType& type, const Parameters& give
 
 std::unique_ptr<Block> BlockRegistry::Make(const std::string& type_name,
                                            const Parameters& given) const {
-  const BlockType* type = Find(type_name);
+  return MakeWithRecipe(type_name, given).block;
+}
+
+BlockRegistry::Made BlockRegistry::MakeWithRecipe(const std::string& type_name,
+                                                  const Parameters& given) const {
+  std::shared_ptr<const BlockType> type = Share(type_name);
   if (!type) {
     throw CompileError({}, "unknown block type '" + type_name + "' (did you mean '" +
                                ClosestName(type_name) + "'?)");
   }
-  return type->make(Complete(*type, given));
+  Parameters complete = Complete(*type, given);
+  std::unique_ptr<Block> block = type->make(complete);
+  return {std::move(block), {std::move(type), std::move(complete)}};
 }
 
 }  // namespace blocksim

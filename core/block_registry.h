@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/block.h"
+#include "core/block_recipe.h"
 #include "core/block_type.h"
 #include "core/parameters.h"
 
@@ -19,6 +20,8 @@ class BlockRegistry {
 
   // nullptr when no type has that name.
   const BlockType* Find(const std::string& name) const;
+  // The same type, shared: a block's recipe keeps its type alive beyond the registry.
+  std::shared_ptr<const BlockType> Share(const std::string& name) const;
   // Every type, sorted by category then name.
   std::vector<const BlockType*> All() const;
   // The registered name nearest to `name` by edit distance, for "did you mean" messages.
@@ -28,11 +31,19 @@ class BlockRegistry {
   // Throws ParameterError naming the parameter, CompileError for an unknown type.
   std::unique_ptr<Block> Make(const std::string& type, const Parameters& given) const;
 
+  // The same, with the recipe that lets a run rebuild the block with other tunable values
+  // (Diagram::Add(name, block, recipe)).
+  struct Made {
+    std::unique_ptr<Block> block;
+    BlockRecipe recipe;
+  };
+  Made MakeWithRecipe(const std::string& type, const Parameters& given) const;
+
   // Only the checking and completion part of Make.
   static Parameters Complete(const BlockType& type, const Parameters& given);
 
  private:
-  std::vector<BlockType> types_;
+  std::vector<std::shared_ptr<const BlockType>> types_;
 };
 
 }  // namespace blocksim

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "core/base/errors.h"
+#include "core/run_state.h"
 
 namespace blocksim {
 namespace {
@@ -33,13 +34,9 @@ CompiledModel::CompiledModel(CompiledModel&&) noexcept = default;
 CompiledModel& CompiledModel::operator=(CompiledModel&&) noexcept = default;
 CompiledModel::~CompiledModel() = default;
 
-void CompiledModel::BindContexts() {
-  buffers_->discrete = discrete_.data();
-  buffers_->signals = signals_.data();
-  buffers_->modes = modes_.data();
-  buffers_->continuous = x0_.data();
-  contexts_.clear();
-  for (const Leaf& leaf : leaves_) contexts_.emplace_back(buffers_.get(), &leaf.slots);
+const BlockRecipe* CompiledModel::recipe(int index) const {
+  const auto& recipe = leaves_[index].recipe;
+  return recipe ? &*recipe : nullptr;
 }
 
 int CompiledModel::FindBlock(const std::string& full_name) const {
@@ -73,6 +70,18 @@ SignalSlot CompiledModel::FindSignal(const std::string& reference) const {
                              "full name such as 'ctrl/eso.xhat')");
 }
 
+std::vector<std::pair<int, int>> CompiledModel::PerformanceIndexOutputs() const {
+  std::vector<std::pair<int, int>> outputs;
+  for (int leaf = 0; leaf < num_blocks(); ++leaf) {
+    for (int port = 0; port < leaves_[leaf].block->num_outputs(); ++port) {
+      if (leaves_[leaf].block->output_port(port).role == OutputRole::kPerformanceIndex) {
+        outputs.emplace_back(leaf, port);
+      }
+    }
+  }
+  return outputs;
+}
+
 std::string CompiledModel::DescribeContinuousState(int index) const {
   for (const Leaf& leaf : leaves_) {
     const int local = index - leaf.slots.continuous_offset;
@@ -101,61 +110,64 @@ std::string CompiledModel::DescribeSignal(int offset) const {
   return "signal " + std::to_string(offset);
 }
 
-void CompiledModel::EvaluateOutputs() {
+void CompiledModel::EvaluateOutputs(RunState& state) const {
+  double* signals = state.signal_data();
   for (const OutputStep& step : order_) {
-    const Leaf& leaf = leaves_[step.leaf];
-    leaf.block->CalcOutput(step.port, contexts_[step.leaf],
-                           VectorRef(signals_.data() + leaf.output_offset[step.port], step.width));
+    state.block(step.leaf).CalcOutput(step.port, state.context(step.leaf),
+                                      VectorRef(signals + step.offset, step.width));
   }
 }
 
-void CompiledModel::EvaluateDerivatives(double* derivatives) {
+void CompiledModel::EvaluateDerivatives(RunState& state, double* derivatives) const {
   for (int index : stateful_leaves_) {
-    const Leaf& leaf = leaves_[index];
-    leaf.block->CalcDerivatives(
-        contexts_[index],
-        VectorRef(derivatives + leaf.slots.continuous_offset, leaf.slots.continuous_size));
+    const BlockSlots& slots = leaves_[index].slots;
+    state.block(index).CalcDerivatives(
+        state.context(index),
+        VectorRef(derivatives + slots.continuous_offset, slots.continuous_size));
   }
 }
 
-void CompiledModel::EvaluateZeroCrossings(double* functions) {
+void CompiledModel::EvaluateZeroCrossings(RunState& state, double* functions) const {
   for (int index : crossing_leaves_) {
-    const Leaf& leaf = leaves_[index];
-    leaf.block->CalcZeroCrossings(
-        contexts_[index],
-        VectorRef(functions + leaf.slots.mode_offset, leaf.block->num_zero_crossings()));
+    const Block& block = state.block(index);
+    block.CalcZeroCrossings(state.context(index),
+                            VectorRef(functions + leaves_[index].slots.mode_offset,
+                                      block.num_zero_crossings()));
   }
 }
 
-bool CompiledModel::UpdateDiscreteStates() {
+bool CompiledModel::UpdateDiscreteStates(RunState& state) const {
   // Every update reads the pre-update values, so blocks sampled at the same time see each other's
   // held outputs regardless of their order; the new values are committed together.
+  const double time = state.buffers().time;
+  std::vector<double>& next = state.discrete_next();
   bool updated = false;
   for (int index : sampled_leaves_) {
-    const Leaf& leaf = leaves_[index];
-    if (!IsSampleHit(leaf.block->sample_time(), buffers_->time)) continue;
-    leaf.block->CalcDiscreteUpdate(
-        contexts_[index],
-        VectorRef(discrete_next_.data() + leaf.slots.discrete_offset, leaf.slots.discrete_size));
+    const Block& block = state.block(index);
+    if (!IsSampleHit(block.sample_time(), time)) continue;
+    const BlockSlots& slots = leaves_[index].slots;
+    block.CalcDiscreteUpdate(state.context(index),
+                             VectorRef(next.data() + slots.discrete_offset, slots.discrete_size));
     updated = true;
   }
   if (!updated) return false;
+  std::vector<double>& discrete = state.discrete_state();
   for (int index : sampled_leaves_) {
-    const Leaf& leaf = leaves_[index];
-    if (!IsSampleHit(leaf.block->sample_time(), buffers_->time)) continue;
-    std::copy_n(discrete_next_.begin() + leaf.slots.discrete_offset, leaf.slots.discrete_size,
-                discrete_.begin() + leaf.slots.discrete_offset);
+    if (!IsSampleHit(state.block(index).sample_time(), time)) continue;
+    const BlockSlots& slots = leaves_[index].slots;
+    std::copy_n(next.begin() + slots.discrete_offset, slots.discrete_size,
+                discrete.begin() + slots.discrete_offset);
   }
   return true;
 }
 
-double CompiledModel::NextScheduledTime(double time) const {
+double CompiledModel::NextScheduledTime(const RunState& state, double time) const {
   double next = kNever;
   for (int index : sampled_leaves_) {
-    next = std::min(next, NextSampleHit(leaves_[index].block->sample_time(), time));
+    next = std::min(next, NextSampleHit(state.block(index).sample_time(), time));
   }
   for (int index : timed_leaves_) {
-    next = std::min(next, leaves_[index].block->NextTimeEvent(time));
+    next = std::min(next, state.block(index).NextTimeEvent(time));
   }
   return next;
 }

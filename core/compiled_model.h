@@ -1,18 +1,27 @@
 #pragma once
-// A diagram flattened and compiled once: every leaf block with its full name ("ctrl/eso"), one
-// contiguous continuous-state vector, one discrete-state vector, one signal buffer in which every
-// output port has an offset, and an execution order of output ports sorted over
-// direct-feedthrough edges. This is the object the simulator integrates.
+// A diagram flattened and compiled once: every leaf block with its full name ("ctrl/eso"), the
+// layout of one contiguous continuous-state vector, one discrete-state vector and one signal
+// buffer in which every output port has an offset, and an execution order of output ports sorted
+// over direct-feedthrough edges.
+//
+// The compiled model is immutable: any number of runs, on any number of threads, share it. What a
+// run changes (signals, discrete states, modes, tuned parameters) lives in its RunState
+// (run_state.h); the evaluation methods here read the model and write only the state they are
+// given.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/block.h"
+#include "core/block_recipe.h"
 #include "core/context.h"
 #include "core/diagram.h"
 
 namespace blocksim {
+
+class RunState;
 
 // Where a signal lives in the signal buffer.
 struct SignalSlot {
@@ -34,13 +43,19 @@ class CompiledModel {
 
   const std::string& name() const { return name_; }
   int num_blocks() const { return static_cast<int>(leaves_.size()); }
+  // The block as compiled; a run may have rebuilt it with other parameters (RunState::block).
   const Block& block(int index) const { return *leaves_[index].block; }
   const std::string& block_name(int index) const { return leaves_[index].name; }
+  const Origin& block_origin(int index) const { return leaves_[index].origin; }
+  // How the leaf was made, or nullptr for a block built in C++ without the registry.
+  const BlockRecipe* recipe(int index) const;
+  const BlockSlots& slots(int index) const { return leaves_[index].slots; }
   // The index of the leaf with that full name, or -1.
   int FindBlock(const std::string& full_name) const;
 
   int continuous_state_size() const { return static_cast<int>(x0_.size()); }
   int discrete_state_size() const { return static_cast<int>(xd0_.size()); }
+  int signal_size() const { return signal_size_; }
   int num_zero_crossings() const { return num_modes_; }
   const std::vector<double>& continuous_initial_state() const { return x0_; }
   const std::vector<double>& discrete_initial_state() const { return xd0_; }
@@ -48,32 +63,33 @@ class CompiledModel {
   // Resolves "block.port" (full block name, or a subsystem's outport such as "ctrl.u") to the
   // signal that drives it. Throws CompileError for an unknown reference.
   SignalSlot FindSignal(const std::string& reference) const;
+  // The slot of output `port` of leaf `leaf`.
+  SignalSlot SlotOf(int leaf, int port) const;
+  // Every output declared a performance index (OutputRole::kPerformanceIndex), as (leaf, port),
+  // in leaf order.
+  std::vector<std::pair<int, int>> PerformanceIndexOutputs() const;
 
   // "block 'ctrl/eso' state 'xhat2'" for continuous state element `index`; likewise signals.
   std::string DescribeContinuousState(int index) const;
   std::string DescribeSignal(int offset) const;
 
-  // --- Evaluation, used by the simulator; none of these allocates. ---
-  EvaluationBuffers& buffers() { return *buffers_; }
-  const std::vector<double>& signals() const { return signals_; }
-  std::vector<double>& discrete_state() { return discrete_; }
-  std::vector<double>& modes() { return modes_; }
-
-  // Every output port, in execution order, at buffers().time and buffers().continuous.
-  void EvaluateOutputs();
+  // --- Evaluation of a run, at state.buffers().time and .continuous; none allocates. ---
+  // Every output port, in execution order.
+  void EvaluateOutputs(RunState& state) const;
   // Requires EvaluateOutputs() at the same point.
-  void EvaluateDerivatives(double* derivatives);
-  void EvaluateZeroCrossings(double* functions);
-  // Updates the discrete state of the blocks with a sample hit at buffers().time.
-  // Requires EvaluateOutputs() at the same point. Returns whether any block was updated.
-  bool UpdateDiscreteStates();
+  void EvaluateDerivatives(RunState& state, double* derivatives) const;
+  void EvaluateZeroCrossings(RunState& state, double* functions) const;
+  // Updates the discrete state of the blocks with a sample hit at the state's time. Requires
+  // EvaluateOutputs() at the same point. Returns whether any block was updated.
+  bool UpdateDiscreteStates(RunState& state) const;
   // The earliest sample hit or block time event strictly after `time`.
-  double NextScheduledTime(double time) const;
+  double NextScheduledTime(const RunState& state, double time) const;
 
  private:
   struct Leaf {
     std::string name;
-    std::unique_ptr<Block> block;
+    std::unique_ptr<const Block> block;
+    std::optional<BlockRecipe> recipe;
     Origin origin;
     BlockSlots slots;
     std::vector<int> output_offset;
@@ -81,18 +97,15 @@ class CompiledModel {
   struct OutputStep {
     int leaf;
     int port;
+    int offset;
     int width;
   };
 
   CompiledModel() = default;
   friend class ModelCompiler;
-  // Points every block's context at the buffers; done once the leaves stop moving.
-  void BindContexts();
-  SignalSlot SlotOf(int leaf, int port) const;
 
   std::string name_;
   std::vector<Leaf> leaves_;
-  std::vector<Context> contexts_;
   std::vector<OutputStep> order_;
   std::vector<int> stateful_leaves_;
   std::vector<int> sampled_leaves_;
@@ -100,15 +113,10 @@ class CompiledModel {
   std::vector<int> timed_leaves_;
   std::vector<double> x0_;
   std::vector<double> xd0_;
-  std::vector<double> discrete_;
-  std::vector<double> discrete_next_;
-  std::vector<double> signals_;
-  std::vector<double> modes_;
+  int signal_size_ = 0;
   int num_modes_ = 0;
   // Subsystem outports ("ctrl.u") and the leaf output that drives each.
   std::vector<std::pair<std::string, SignalSlot>> aliases_;
-  // On the heap so that the contexts' pointers to it survive moves of the model.
-  std::unique_ptr<EvaluationBuffers> buffers_ = std::make_unique<EvaluationBuffers>();
 };
 
 }  // namespace blocksim

@@ -28,14 +28,21 @@ void Diagram::AddEntry(BlockEntry entry) {
 
 Block& Diagram::Add(std::string name, std::unique_ptr<Block> block, Origin origin) {
   Block& ref = *block;
-  AddEntry({std::move(name), std::move(block), nullptr, std::move(origin)});
+  AddEntry({std::move(name), std::move(block), nullptr, std::move(origin), std::nullopt});
+  return ref;
+}
+
+Block& Diagram::Add(std::string name, std::unique_ptr<Block> block, BlockRecipe recipe,
+                    Origin origin) {
+  Block& ref = *block;
+  AddEntry({std::move(name), std::move(block), nullptr, std::move(origin), std::move(recipe)});
   return ref;
 }
 
 Diagram& Diagram::AddSubsystem(std::string name, Diagram subsystem, Origin origin) {
   auto owned = std::make_unique<Diagram>(std::move(subsystem));
   Diagram& ref = *owned;
-  AddEntry({std::move(name), nullptr, std::move(owned), std::move(origin)});
+  AddEntry({std::move(name), nullptr, std::move(owned), std::move(origin), std::nullopt});
   return ref;
 }
 

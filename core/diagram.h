@@ -7,10 +7,12 @@
 // names one of the subsystem's own inports (as a source) or outports (as a destination).
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/block.h"
+#include "core/block_recipe.h"
 #include "core/base/errors.h"
 
 namespace blocksim {
@@ -25,12 +27,15 @@ class Diagram {
   const std::string& name() const { return name_; }
 
   // Adds a block under `name`; returns it for inspection. Names are unique within one diagram.
+  // A block with its recipe (how the registry made it) can be tuned per run.
   Block& Add(std::string name, std::unique_ptr<Block> block, Origin origin = {});
+  Block& Add(std::string name, std::unique_ptr<Block> block, BlockRecipe recipe,
+             Origin origin = {});
   template <class B, class... Args>
   B& Add(std::string name, Args&&... args) {
     auto block = std::make_unique<B>(std::forward<Args>(args)...);
     B& ref = *block;
-    Add(std::move(name), std::move(block), {});
+    Add(std::move(name), std::move(block), Origin{});
     return ref;
   }
 
@@ -48,6 +53,7 @@ class Diagram {
     std::unique_ptr<Block> block;        // a leaf, or
     std::unique_ptr<Diagram> subsystem;  // a nested diagram
     Origin origin;
+    std::optional<BlockRecipe> recipe;  // how a leaf was made, if the registry made it
   };
   struct Connection {
     std::string from;
@@ -60,6 +66,7 @@ class Diagram {
   };
 
   const std::vector<BlockEntry>& blocks() const { return blocks_; }
+  // Compilation takes the leaves out of a diagram it owns.
   std::vector<BlockEntry>& mutable_blocks() { return blocks_; }
   const std::vector<Connection>& connections() const { return connections_; }
   const std::vector<Boundary>& inports() const { return inports_; }

@@ -14,8 +14,8 @@
 //   }
 //
 // A field's kind follows its member's type: double (number), int (integer), std::vector<double>
-// (vector), std::string (text), std::uint64_t (seed). Numbers and vectors are finite unless the
-// field says otherwise, integers and seeds are structural (a change needs a new compile: widths,
+// (vector), std::string (text), std::uint64_t (seed). Numbers and vectors are finite and integers
+// non-negative unless the field says otherwise; integers and seeds are structural (a change needs a new compile: widths,
 // orders), everything else is tunable.
 
 #include <cmath>
@@ -47,8 +47,10 @@ class ParameterField {
     spec_.kind = KindOf<T>();
     spec_.tunable = std::is_same_v<T, double> || std::is_same_v<T, std::vector<double>> ||
                     std::is_same_v<T, std::string>;
-    rule_ = std::is_same_v<T, std::string> ? AnyText() : std::is_same_v<T, int> ? AtLeast(0)
-                                                                                  : Finite();
+    if constexpr (std::is_same_v<T, int>) rule_ = AtLeast(0);
+    if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::vector<double>>) {
+      rule_ = Finite();
+    }
     // The member's type is known only here: each operation is bound to it once.
     value_ = [settings_member](const Settings& s) { return ToValue(s.*settings_member); };
     read_ = [settings_member](const Parameters& p, const std::string& name, Settings& s) {

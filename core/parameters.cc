@@ -17,34 +17,6 @@ const char* ToString(ParameterKind kind) {
   return "?";
 }
 
-ParameterSpec Number(std::string name, std::optional<double> default_value, std::string unit,
-                     std::string help) {
-  ParameterSpec spec{std::move(name), ParameterKind::kNumber, std::nullopt, std::move(unit),
-                     std::move(help)};
-  if (default_value) spec.default_value = *default_value;
-  return spec;
-}
-
-ParameterSpec Integer(std::string name, std::optional<int> default_value, std::string help) {
-  ParameterSpec spec{std::move(name), ParameterKind::kInteger, std::nullopt, "", std::move(help)};
-  if (default_value) spec.default_value = static_cast<double>(*default_value);
-  return spec;
-}
-
-ParameterSpec Vector(std::string name, std::optional<std::vector<double>> default_value,
-                     std::string unit, std::string help) {
-  ParameterSpec spec{std::move(name), ParameterKind::kVector, std::nullopt, std::move(unit),
-                     std::move(help)};
-  if (default_value) spec.default_value = std::move(*default_value);
-  return spec;
-}
-
-ParameterSpec Text(std::string name, std::optional<std::string> default_value, std::string help) {
-  ParameterSpec spec{std::move(name), ParameterKind::kText, std::nullopt, "", std::move(help)};
-  if (default_value) spec.default_value = std::move(*default_value);
-  return spec;
-}
-
 Parameters::Parameters(
     std::initializer_list<std::pair<const std::string, ParameterValue>> values) {
   for (const auto& [name, value] : values) Set(name, value);

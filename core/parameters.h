@@ -31,14 +31,6 @@ struct ParameterSpec {
   bool tunable = false;  // a run may change it without a new compile (widths and orders may not)
 };
 
-// Shorthands that keep block descriptions one line per parameter.
-ParameterSpec Number(std::string name, std::optional<double> default_value, std::string unit,
-                     std::string help);
-ParameterSpec Integer(std::string name, std::optional<int> default_value, std::string help);
-ParameterSpec Vector(std::string name, std::optional<std::vector<double>> default_value,
-                     std::string unit, std::string help);
-ParameterSpec Text(std::string name, std::optional<std::string> default_value, std::string help);
-
 // Named parameter values. Accessors throw ParameterError naming the parameter when it is
 // missing or of the wrong kind; a number is accepted where a vector is asked for (width 1).
 class Parameters {

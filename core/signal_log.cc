@@ -11,6 +11,11 @@ void SignalLog::Reserve(size_t rows) {
   values_.reserve(rows * names_.size());
 }
 
+void SignalLog::Clear() {
+  times_.clear();
+  values_.clear();
+}
+
 void SignalLog::Append(double time, const double* values) {
   times_.push_back(time);
   values_.insert(values_.end(), values, values + names_.size());

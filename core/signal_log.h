@@ -13,6 +13,8 @@ class SignalLog {
 
   // Capacity for `rows` rows, so that recording allocates nothing until it is reached.
   void Reserve(size_t rows);
+  // No rows; the reserved memory stays, for the next run.
+  void Clear();
   // `values` holds one value per column.
   void Append(double time, const double* values);
 

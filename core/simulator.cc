@@ -6,7 +6,7 @@
 #include "core/base/errors.h"
 #include "core/base/numbers.h"
 #include "core/sgn.h"
-#include "core/simulator_stepper.h"
+#include "core/stepper.h"
 
 namespace blocksim {
 namespace {
@@ -26,8 +26,9 @@ void CheckConfig(const SimulatorConfig& config) {
 
 }  // namespace
 
-Simulator::Simulator(CompiledModel& model, SimulatorConfig config, std::vector<LogRequest> logs)
-    : model_(model), config_(std::move(config)), log_({}) {
+Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
+                     std::vector<LogRequest> logs)
+    : model_(model), run_(model), config_(std::move(config)), log_({}) {
   CheckConfig(config_);
   // An adaptive step must not outgrow the run: with modes held, a zero-crossing function whose
   // input is smooth can go out and back within one long step unseen.
@@ -58,33 +59,53 @@ Simulator::Simulator(CompiledModel& model, SimulatorConfig config, std::vector<L
                                               : (IsFixedStep(config_.solver) ? span / config_.step
                                                                              : 1024.0);
   log_.Reserve(static_cast<size_t>(std::min(rows, 1e8)) + 16);
-
-  stepper_ = MakeStepper(config_, ModelSystem{&model_, &stats_.derivative_evaluations});
-  time_ = config_.start;
-  state_ = model_.continuous_initial_state();
-  scratch_ = state_;
-  model_.discrete_state() = model_.discrete_initial_state();
-  std::fill(model_.modes().begin(), model_.modes().end(), 0.0);
+  stepper_ = MakeStepper(config_, RightHandSide{this, &Simulator::EvaluateRightHandSide});
+  x_ = run_.continuous_initial_state();
+  scratch_ = x_;
   crossing_functions_.assign(model_.num_zero_crossings(), 0.0);
   sliding_.assign(model_.num_zero_crossings(), 0);
+  // A first reset sizes the stepper's temporaries, so that no run allocates.
+  stepper_->Reset(config_.start, x_);
+}
+
+Simulator::~Simulator() = default;
+
+void Simulator::EvaluateRightHandSide(void* simulator, const double* x, double* dxdt, double t) {
+  Simulator& self = *static_cast<Simulator*>(simulator);
+  EvaluationBuffers& buffers = self.run_.buffers();
+  buffers.time = t;
+  buffers.continuous = x;
+  self.model_.EvaluateOutputs(self.run_);
+  self.model_.EvaluateDerivatives(self.run_, dxdt);
+  ++self.stats_.derivative_evaluations;
+}
+
+// The first point of a run: the initial state at config.start, settled, checked and logged.
+void Simulator::Start() {
+  stats_ = {};
+  log_.Clear();
+  run_.Reset();
+  std::copy(run_.continuous_initial_state().begin(), run_.continuous_initial_state().end(),
+            x_.begin());
+  std::fill(sliding_.begin(), sliding_.end(), 0);
+  time_ = config_.start;
   SettleAt(time_);
   CheckFinite();
   Record(time_);
   next_output_ = 1;
-  stepper_->Reset(time_, state_);
+  rejected_before_ = stepper_->rejected_steps();
+  stepper_->Reset(time_, x_);
 }
-
-Simulator::~Simulator() = default;
 
 void Simulator::SetProgressCallback(std::function<void(double)> callback) {
   progress_ = std::move(callback);
 }
 
 void Simulator::Evaluate(double time, const std::vector<double>& state) {
-  EvaluationBuffers& buffers = model_.buffers();
+  EvaluationBuffers& buffers = run_.buffers();
   buffers.time = time;
   buffers.continuous = state.data();
-  model_.EvaluateOutputs();
+  model_.EvaluateOutputs(run_);
 }
 
 // Step 4 of the loop: at a major step's time, outputs with the held discrete states and modes,
@@ -92,13 +113,13 @@ void Simulator::Evaluate(double time, const std::vector<double>& state) {
 // functions, each followed by outputs again if it changed anything. Returns whether the
 // right-hand side changed (the stepper must then restart).
 bool Simulator::SettleAt(double time) {
-  Evaluate(time, state_);
-  bool changed = model_.UpdateDiscreteStates();
-  if (changed) model_.EvaluateOutputs();
+  Evaluate(time, x_);
+  bool changed = model_.UpdateDiscreteStates(run_);
+  if (changed) model_.EvaluateOutputs(run_);
   if (model_.num_zero_crossings() > 0) {
-    model_.EvaluateZeroCrossings(crossing_functions_.data());
+    model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
     bool modes_changed = false;
-    std::vector<double>& modes = model_.modes();
+    std::vector<double>& modes = run_.modes();
     for (size_t i = 0; i < modes.size(); ++i) {
       // A function that re-crossed at once after its last switch is sliding along its surface:
       // neither side holds, so it takes the middle value (sgn 0) until a step ends uncut.
@@ -108,7 +129,7 @@ bool Simulator::SettleAt(double time) {
         modes_changed = true;
       }
     }
-    if (modes_changed) model_.EvaluateOutputs();
+    if (modes_changed) model_.EvaluateOutputs(run_);
     changed = changed || modes_changed;
   }
   return changed;
@@ -117,7 +138,7 @@ bool Simulator::SettleAt(double time) {
 // With the functions evaluated at a point of the current step: has any of them reached the side
 // opposite its held mode?
 bool Simulator::AnyCrossed() const {
-  const std::vector<double>& modes = model_.modes();
+  const std::vector<double>& modes = run_.modes();
   for (size_t i = 0; i < modes.size(); ++i) {
     if (modes[i] != 0 && Sgn(crossing_functions_[i]) == -modes[i]) return true;
   }
@@ -133,14 +154,14 @@ double Simulator::LocateCrossing(double from, double to) {
     if (middle <= before || middle >= after) break;  // the bracket is down to adjacent doubles
     stepper_->StateAt(middle, scratch_);
     Evaluate(middle, scratch_);
-    model_.EvaluateZeroCrossings(crossing_functions_.data());
+    model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
     (AnyCrossed() ? after : before) = middle;
   }
-  stepper_->StateAt(after, state_);
-  Evaluate(after, state_);
-  model_.EvaluateZeroCrossings(crossing_functions_.data());
+  stepper_->StateAt(after, x_);
+  Evaluate(after, x_);
+  model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
   if (after - from <= 2 * config_.event_tolerance) {
-    const std::vector<double>& modes = model_.modes();
+    const std::vector<double>& modes = run_.modes();
     for (size_t i = 0; i < modes.size(); ++i) {
       if (modes[i] != 0 && Sgn(crossing_functions_[i]) == -modes[i]) sliding_[i] = 1;
     }
@@ -162,20 +183,20 @@ void Simulator::RecordGridPointsBefore(double time) {
 }
 
 void Simulator::Record(double time) {
-  const std::vector<double>& signals = model_.signals();
+  const std::vector<double>& signals = run_.signals();
   for (size_t k = 0; k < log_offsets_.size(); ++k) log_row_[k] = signals[log_offsets_[k]];
   log_.Append(time, log_row_.data());
 }
 
 void Simulator::CheckFinite() const {
-  for (size_t i = 0; i < state_.size(); ++i) {
-    if (!std::isfinite(state_[i])) {
+  for (size_t i = 0; i < x_.size(); ++i) {
+    if (!std::isfinite(x_[i])) {
       throw SimulationError(model_.DescribeContinuousState(static_cast<int>(i)) + " is " +
-                                FormatNumber(state_[i]) + " at t = " + FormatNumber(time_),
+                                FormatNumber(x_[i]) + " at t = " + FormatNumber(time_),
                             time_);
     }
   }
-  const std::vector<double>& signals = model_.signals();
+  const std::vector<double>& signals = run_.signals();
   for (size_t i = 0; i < signals.size(); ++i) {
     if (!std::isfinite(signals[i])) {
       throw SimulationError(model_.DescribeSignal(static_cast<int>(i)) + " is " +
@@ -188,14 +209,14 @@ void Simulator::CheckFinite() const {
 void Simulator::ReportUnderflow(double time, double step) {
   // Name the state whose derivative is largest relative to its tolerance: the one the error
   // control cannot follow.
-  Evaluate(time, state_);
-  scratch_.assign(state_.size(), 0.0);
-  model_.EvaluateDerivatives(scratch_.data());
+  Evaluate(time, x_);
+  scratch_.assign(x_.size(), 0.0);
+  model_.EvaluateDerivatives(run_, scratch_.data());
   int fastest = -1;
   double largest = -1;
-  for (size_t i = 0; i < state_.size(); ++i) {
+  for (size_t i = 0; i < x_.size(); ++i) {
     const double scaled =
-        std::abs(scratch_[i]) / (config_.atol + config_.rtol * std::abs(state_[i]));
+        std::abs(scratch_[i]) / (config_.atol + config_.rtol * std::abs(x_[i]));
     if (std::isnan(scaled) || scaled > largest) {
       largest = std::isnan(scaled) ? kNever : scaled;
       fastest = static_cast<int>(i);
@@ -210,14 +231,13 @@ void Simulator::ReportUnderflow(double time, double step) {
 }
 
 RunStats Simulator::Run() {
-  if (ran_) throw Error({}, "a Simulator runs once; make a new one for another run");
-  ran_ = true;
   const auto wall_start = std::chrono::steady_clock::now();
+  Start();
   const double progress_interval = (config_.stop - config_.start) / 100;
   double next_progress = config_.start + progress_interval;
   const double end_tolerance = 1e-12 * std::max(1.0, std::abs(config_.stop));
   while (time_ < config_.stop - end_tolerance) {
-    double limit = std::min(config_.stop, model_.NextScheduledTime(time_));
+    double limit = std::min(config_.stop, model_.NextScheduledTime(run_, time_));
     if (config_.stop - limit <= end_tolerance) limit = config_.stop;
     const double from = time_;
     double to;
@@ -229,7 +249,7 @@ RunStats Simulator::Run() {
     bool restart = false;
     if (model_.num_zero_crossings() > 0) {
       Evaluate(to, stepper_->state());
-      model_.EvaluateZeroCrossings(crossing_functions_.data());
+      model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
       if (AnyCrossed()) {
         to = LocateCrossing(from, to);
         ++stats_.events;
@@ -238,13 +258,13 @@ RunStats Simulator::Run() {
     }
     RecordGridPointsBefore(to);
     if (!restart) {
-      state_ = stepper_->state();
+      x_ = stepper_->state();
       std::fill(sliding_.begin(), sliding_.end(), 0);
     }
     time_ = to;
     restart = SettleAt(time_) || restart;
     CheckFinite();
-    if (restart) stepper_->Reset(time_, state_);
+    if (restart) stepper_->Reset(time_, x_);
     ++stats_.steps;
     const double grid = config_.start + next_output_ * config_.output_step;
     if (config_.output_step <= 0) {
@@ -258,14 +278,14 @@ RunStats Simulator::Run() {
       next_progress = time_ + progress_interval;
     }
   }
-  stats_.rejected_steps = stepper_->rejected_steps();
+  stats_.rejected_steps = stepper_->rejected_steps() - rejected_before_;
   stats_.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return stats_;
 }
 
 double Simulator::SignalValue(const SignalSlot& slot, int element) const {
-  return model_.signals().at(slot.offset + element);
+  return run_.signals().at(slot.offset + element);
 }
 
 }  // namespace blocksim

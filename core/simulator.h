@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/compiled_model.h"
+#include "core/run_state.h"
 #include "core/signal_log.h"
 #include "core/simulator_config.h"
 
@@ -28,21 +29,29 @@ struct RunStats {
   double wall_seconds = 0;
 };
 
+class Stepper;  // the solver behind the name; stepper.h
+
+// A simulator owns one run state of a shared, immutable compiled model: simulators on several
+// threads may run one model at once.
 class Simulator {
  public:
-  class Stepper;  // the solver behind the name; simulator_stepper.h
-
-  // Sets up the run at config.start: initial outputs, discrete updates and modes, the first log
-  // row. Throws Error for an unknown solver or bad settings, CompileError for an unknown log port.
-  Simulator(CompiledModel& model, SimulatorConfig config, std::vector<LogRequest> logs);
+  // Checks the settings and the logged ports. Throws Error for an unknown solver or bad
+  // settings, CompileError for an unknown log port. `model` must outlive the simulator.
+  Simulator(const CompiledModel& model, SimulatorConfig config, std::vector<LogRequest> logs);
   ~Simulator();
+
+  // This run's state: tune parameters here (RunState::SetParameter) before Run().
+  RunState& state() { return run_; }
+  const RunState& state() const { return run_; }
 
   // Called with the simulated time about every 1 % of the run, for progress displays.
   void SetProgressCallback(std::function<void(double time)> callback);
 
-  // Runs to config.stop exactly; call once. Throws SimulationError (naming the block, the state
-  // or port, and the time) on a non-finite value or a step-size underflow; the log keeps what
-  // was recorded up to then.
+  // Runs from the initial state at config.start to config.stop exactly: initial outputs,
+  // discrete updates and modes, the first log row, then the loop. Each call starts afresh (the
+  // log is cleared, tuned parameters stay), so one simulator can run many times. Throws
+  // SimulationError (naming the block, the state or port, and the time) on a non-finite value or
+  // a step-size underflow; the log keeps what was recorded up to then.
   RunStats Run();
 
   const SignalLog& log() const { return log_; }
@@ -53,7 +62,9 @@ class Simulator {
   double SignalValue(const SignalSlot& slot, int element = 0) const;
 
  private:
+  void Start();
   void Evaluate(double time, const std::vector<double>& state);
+  static void EvaluateRightHandSide(void* simulator, const double* x, double* dxdt, double t);
   bool SettleAt(double time);
   bool AnyCrossed() const;
   double LocateCrossing(double from, double to);
@@ -62,13 +73,14 @@ class Simulator {
   void CheckFinite() const;
   [[noreturn]] void ReportUnderflow(double time, double step);
 
-  CompiledModel& model_;
+  const CompiledModel& model_;
+  RunState run_;
   SimulatorConfig config_;
   std::vector<int> log_offsets_;
   std::vector<double> log_row_;
   SignalLog log_;
   std::unique_ptr<Stepper> stepper_;
-  std::vector<double> state_;
+  std::vector<double> x_;  // the continuous state at time_
   std::vector<double> scratch_;
   std::vector<double> crossing_functions_;
   std::vector<char> sliding_;
@@ -76,7 +88,7 @@ class Simulator {
   long next_output_ = 0;  // index of the next output-grid point
   std::function<void(double)> progress_;
   RunStats stats_;
-  bool ran_ = false;
+  long rejected_before_ = 0;  // the stepper's count when this run started
 };
 
 }  // namespace blocksim

@@ -1,6 +1,7 @@
 // rosenbrock4, the stiff solver. Boost 1.74's uBLAS (which rosenbrock4 requires) calls
 // std::allocator::construct, removed in C++20, so this one file is compiled as C++17 (see
-// core/CMakeLists.txt) and shares only C++17-clean headers with the rest of the engine.
+// core/CMakeLists.txt) and includes only core/stepper.h of the engine, whose types are the same
+// in both standards.
 
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/stepper/rosenbrock4.hpp>
@@ -9,7 +10,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/simulator_stepper.h"
+#include "core/stepper.h"
 
 namespace blocksim {
 namespace {
@@ -18,12 +19,12 @@ namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
 
 // rosenbrock4 needs the Jacobian: here by forward differences of the model's right-hand side.
-class Rosenbrock4Stepper final : public Simulator::Stepper {
+class Rosenbrock4Stepper final : public Stepper {
  public:
   using Vector = boost::numeric::ublas::vector<double>;
   using Matrix = boost::numeric::ublas::matrix<double>;
 
-  Rosenbrock4Stepper(ModelSystem system, const SimulatorConfig& config)
+  Rosenbrock4Stepper(RightHandSide system, const SimulatorConfig& config)
       : functions_{system, {}, {}, {}},
         dense_(odeint::make_dense_output(config.atol, config.rtol, config.max_step,
                                          odeint::rosenbrock4<double>())),
@@ -39,7 +40,7 @@ class Rosenbrock4Stepper final : public Simulator::Stepper {
 
   double Step(double limit) override {
     const double end =
-        DenseStepUpTo(dense_, std::make_pair(RightHandSide{&functions_}, Jacobian{&functions_}),
+        DenseStepUpTo(dense_, std::make_pair(Derivatives{&functions_}, Jacobian{&functions_}),
                       limit, interpolated_, next_step_);
     const Vector& x = dense_.current_state();
     std::copy(x.begin(), x.end(), current_.begin());
@@ -56,7 +57,7 @@ class Rosenbrock4Stepper final : public Simulator::Stepper {
  private:
   // Buffers shared by the right-hand side and the Jacobian, which odeint copies by value.
   struct Functions {
-    ModelSystem system;
+    RightHandSide system;
     Vector shifted, base, shifted_dxdt;
 
     void Resize(size_t n) {
@@ -68,7 +69,7 @@ class Rosenbrock4Stepper final : public Simulator::Stepper {
       system.Evaluate(&x.data()[0], &dxdt.data()[0], t);
     }
   };
-  struct RightHandSide {
+  struct Derivatives {
     Functions* f;
     void operator()(const Vector& x, Vector& dxdt, double t) const { f->Evaluate(x, dxdt, t); }
   };
@@ -102,8 +103,8 @@ class Rosenbrock4Stepper final : public Simulator::Stepper {
 
 }  // namespace
 
-std::unique_ptr<Simulator::Stepper> MakeRosenbrock4Stepper(const SimulatorConfig& config,
-                                                           ModelSystem system) {
+std::unique_ptr<Stepper> MakeRosenbrock4Stepper(const SimulatorConfig& config,
+                                                           RightHandSide system) {
   return std::make_unique<Rosenbrock4Stepper>(system, config);
 }
 

@@ -11,7 +11,7 @@
 
 #include "core/base/errors.h"
 #include "core/base/join_names.h"
-#include "core/simulator_stepper.h"
+#include "core/stepper.h"
 
 namespace blocksim {
 namespace {
@@ -22,7 +22,7 @@ using State = std::vector<double>;
 // Steppers without an interpolant: the state inside the last step is a fresh sub-step of the
 // plain method from the step's start, as accurate as a step of that size.
 template <class PlainStepper>
-class SubSteppingStepper : public Simulator::Stepper {
+class SubSteppingStepper : public Stepper {
  public:
   void Reset(double time, const State& state) override {
     t1_ = time;
@@ -38,7 +38,7 @@ class SubSteppingStepper : public Simulator::Stepper {
   }
 
  protected:
-  explicit SubSteppingStepper(ModelSystem system) : system_(system) {}
+  explicit SubSteppingStepper(RightHandSide system) : system_(system) {}
 
   // The next step starts where the last one ended.
   void BeginStep() {
@@ -46,7 +46,7 @@ class SubSteppingStepper : public Simulator::Stepper {
     x0_ = x1_;
   }
 
-  ModelSystem system_;
+  RightHandSide system_;
   PlainStepper plain_;
   double t0_ = 0, t1_ = 0;
   State x0_, x1_;
@@ -55,7 +55,7 @@ class SubSteppingStepper : public Simulator::Stepper {
 template <class PlainStepper>
 class FixedStepper final : public SubSteppingStepper<PlainStepper> {
  public:
-  FixedStepper(ModelSystem system, double start, double step)
+  FixedStepper(RightHandSide system, double start, double step)
       : SubSteppingStepper<PlainStepper>(system), start_(start), step_(step) {}
 
   double Step(double limit) override {
@@ -73,9 +73,9 @@ class FixedStepper final : public SubSteppingStepper<PlainStepper> {
   double step_;
 };
 
-class Dopri5Stepper final : public Simulator::Stepper {
+class Dopri5Stepper final : public Stepper {
  public:
-  Dopri5Stepper(ModelSystem system, const SimulatorConfig& config)
+  Dopri5Stepper(RightHandSide system, const SimulatorConfig& config)
       : system_(system),
         dense_(odeint::make_dense_output(config.atol, config.rtol, config.max_step,
                                          odeint::runge_kutta_dopri5<State>())),
@@ -105,7 +105,7 @@ class Dopri5Stepper final : public Simulator::Stepper {
   void StateAt(double time, State& state) override { dense_.calc_state(time, state); }
 
  private:
-  ModelSystem system_;
+  RightHandSide system_;
   odeint::result_of::make_dense_output<odeint::runge_kutta_dopri5<State>>::type dense_;
   double next_step_;
   State scratch_;  // initialize() must not read the state it overwrites
@@ -116,7 +116,7 @@ using CashKarp54 = odeint::runge_kutta_cash_karp54<State>;
 
 class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
  public:
-  CashKarpStepper(ModelSystem system, const SimulatorConfig& config)
+  CashKarpStepper(RightHandSide system, const SimulatorConfig& config)
       : SubSteppingStepper(system),
         controlled_(odeint::make_controlled(config.atol, config.rtol, config.max_step,
                                             CashKarp54())),
@@ -148,8 +148,8 @@ double MinimumStep(double time) {
   return 1e3 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(time));
 }
 
-std::unique_ptr<Simulator::Stepper> MakeStepper(const SimulatorConfig& config,
-                                                ModelSystem system) {
+std::unique_ptr<Stepper> MakeStepper(const SimulatorConfig& config,
+                                                RightHandSide system) {
   if (config.solver == "euler") {
     return std::make_unique<FixedStepper<odeint::euler<State>>>(system, config.start,
                                                                 config.step);

@@ -8,39 +8,37 @@
 //
 //   v = (u0 - xhat_{n+1}) / b0
 //
+// b0 is the observer's input gain, plant-specific, so it has no default.
+//
 // Ports: inputs u0 (from the state error feedback) and xhat (the observer's estimate, width
 // n + 1; only its last element is used); output u, direct feedthrough of both.
 
+#include <limits>
 #include <string>
 
-#include "blocks/plants/pmdc_constants.h"
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
 struct AdrcLawSettings {
-  int order = 2;                            // n: xhat has n + 1 elements
-  double b0 = PmdcConstants{}.InputGain();  // the observer's input gain
-  std::string form = "printed";             // "printed" or "standard"
+  int order = 2;                                         // n: xhat has n + 1 elements
+  double b0 = std::numeric_limits<double>::quiet_NaN();  // the observer's input gain
+  std::string form = "printed";                          // "printed" or "standard"
 };
 
 class AdrcLaw final : public Block {
  public:
-  static constexpr int kFeedback = 0;  // input u0
-  static constexpr int kEstimate = 1;  // input xhat
-  static constexpr int kControl = 0;   // output u
-
   explicit AdrcLaw(const AdrcLawSettings& settings);
-  explicit AdrcLaw(const Parameters& parameters);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
 
  private:
-  int order_;
-  double b0_;
+  AdrcLawSettings settings_;
   bool standard_;
+  int feedback_;
+  int estimate_;
 };
 
 }  // namespace blocksim

@@ -29,8 +29,8 @@
 namespace blocksim {
 
 struct EsoSettings {
-  int order = 2;   // n, the plant's relative degree; the observer has n + 1 states
-  double w0 = 0;   // bandwidth [rad/s], the source of the gains when beta is empty
+  int order = 2;                  // n, the plant's relative degree; the observer has n + 1 states
+  double w0 = 0;                  // bandwidth [rad/s], the source of the gains when beta is empty
   std::vector<double> beta = {};  // gains beta_1 .. beta_{n+1}; empty: from w0
   // The input gain of u in the n-th equation. Plant-specific, so it has no default.
   double b0 = std::numeric_limits<double>::quiet_NaN();
@@ -47,8 +47,7 @@ std::vector<ParameterField<Settings>> EsoFields(const std::string& beta_rule) {
       Field<Settings>("w0", &EsoSettings::w0, "rad/s",
                       "observer bandwidth, used when beta is empty")
           .Rule(NonNegative()),
-      Field<Settings>("beta", &EsoSettings::beta, "",
-                      "gains beta_1..beta_n+1; empty: " + beta_rule)
+      Field<Settings>("beta", &EsoSettings::beta, "", "gains beta_1..beta_n+1; empty: " + beta_rule)
           .Rule(Positive()),
       Field<Settings>("b0", &EsoSettings::b0, "", "input gain of u in the n-th equation")
           .Required(),

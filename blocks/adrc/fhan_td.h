@@ -12,29 +12,30 @@
 //
 // Ports: input r; outputs z1 and z2 from the state only (see tracking_differentiator.h).
 
+#include <limits>
 #include <vector>
 
 #include "blocks/adrc/tracking_differentiator.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+// r0 and h0 have no neutral values: both are required.
 struct FhanTdSettings {
-  double r0 = 100;   // acceleration bound (speed factor) [unit of r / s^2]
-  double h0 = 0.01;  // filter factor [s]
+  double r0 = std::numeric_limits<double>::quiet_NaN();  // acceleration bound [unit of r / s^2]
+  double h0 = std::numeric_limits<double>::quiet_NaN();  // filter factor [s]
   std::vector<double> z0 = {0, 0};
 };
 
 class FhanTd final : public TrackingDifferentiator {
  public:
   explicit FhanTd(const FhanTdSettings& settings);
-  explicit FhanTd(const Parameters& parameters);
   static BlockType Describe();
 
   double Acceleration(double error, double z2) const override;
 
  private:
-  double r0_, h0_;
+  FhanTdSettings settings_;
 };
 
 }  // namespace blocksim

@@ -8,12 +8,12 @@
 // With the bandwidth parametrization beta_i = C(n + 1, i) w0^i the estimation error obeys
 // e' = (A - beta C) e, whose characteristic polynomial s^(n+1) + beta_1 s^n + ... + beta_{n+1}
 // is (s + w0)^(n + 1): every pole at -w0. The paper's LESO is n = 2, w0 = 35, giving
-// beta = (105, 3675, 42875) (Section 6).
+// beta = (105, 3675, 42875) (Section 6), in models/eadrc_leso.xml.
 //
 // Ports: inputs y, u; output xhat (width n + 1) from the state only (extended_state_observer.h).
 
 #include "blocks/adrc/extended_state_observer.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
@@ -22,7 +22,6 @@ using LesoSettings = EsoSettings;
 class Leso final : public ExtendedStateObserver {
  public:
   explicit Leso(const LesoSettings& settings);
-  explicit Leso(const Parameters& parameters);
   static BlockType Describe();
 
   // beta_i = C(n + 1, i) w0^i.

@@ -10,29 +10,30 @@
 //
 // Ports: input r; outputs z1 and z2 from the state only (see tracking_differentiator.h).
 
+#include <limits>
 #include <vector>
 
 #include "blocks/adrc/tracking_differentiator.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+// sigma and zeta have no neutral values: both are required.
 struct LinearTdSettings {
-  double sigma = 26.5;  // natural frequency [rad/s]
-  double zeta = 0.5;    // damping ratio
+  double sigma = std::numeric_limits<double>::quiet_NaN();  // natural frequency [rad/s]
+  double zeta = std::numeric_limits<double>::quiet_NaN();   // damping ratio
   std::vector<double> z0 = {0, 0};
 };
 
 class LinearTd final : public TrackingDifferentiator {
  public:
   explicit LinearTd(const LinearTdSettings& settings);
-  explicit LinearTd(const Parameters& parameters);
   static BlockType Describe();
 
   double Acceleration(double error, double z2) const override;
 
  private:
-  double sigma_, zeta_;
+  LinearTdSettings settings_;
 };
 
 }  // namespace blocksim

@@ -12,21 +12,20 @@ namespace {
 const ParameterTable<NlesoSettings>& Table() {
   static const ParameterTable<NlesoSettings> table("Nleso", [] {
     auto fields = EsoFields<NlesoSettings>("C(n+1, i) w0^(i-1), eq. (10)");
-    fields.push_back(Field("c", &NlesoSettings::c, "",
-                           "weights c_1..c_n+1 of g_i, decreasing (eq. 11)")
-                         .Rule(Positive())
-                         .Required());
-    fields.push_back(Field("K_alpha", &NlesoSettings::K_alpha, "",
-                           "gain of the |x|^alpha sgn(x) term")
-                         .Rule(NonNegative())
-                         .Required());
+    fields.push_back(
+        Field("c", &NlesoSettings::c, "", "weights c_1..c_n+1 of g_i, decreasing (eq. 11)")
+            .Rule(Positive())
+            .Required());
+    fields.push_back(
+        Field("K_alpha", &NlesoSettings::K_alpha, "", "gain of the |x|^alpha sgn(x) term")
+            .Rule(NonNegative())
+            .Required());
     fields.push_back(Field("alpha", &NlesoSettings::alpha, "",
                            "exponent of the K_alpha term (below 1 in the paper)")
                          .Rule(Positive())
                          .Required());
-    fields.push_back(
-        Field("K_beta", &NlesoSettings::K_beta, "", "gain of the |x|^beta x term")
-            .Rule(NonNegative()));
+    fields.push_back(Field("K_beta", &NlesoSettings::K_beta, "", "gain of the |x|^beta x term")
+                         .Rule(NonNegative()));
     fields.push_back(Field("beta_exponent", &NlesoSettings::beta_exponent, "",
                            "the exponent beta of the K_beta term (eq. 11)")
                          .Rule(NonNegative()));
@@ -42,8 +41,8 @@ Nleso::Nleso(const NlesoSettings& s)
       settings_(s),
       beta_c_(order() + 1) {
   if (!(s.w0 > 0)) {
-    FailParameter(type(), "w0", "must be positive (g_i is evaluated at w0 e), got " +
-                                    FormatNumber(s.w0));
+    FailParameter(type(), "w0",
+                  "must be positive (g_i is evaluated at w0 e), got " + FormatNumber(s.w0));
   }
   CheckSize(type(), "c", s.c.size(), order() + 1,
             "order + 1 = " + std::to_string(order() + 1) + " weights");

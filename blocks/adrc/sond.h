@@ -12,35 +12,37 @@
 // zero only at z1 = r), behaves like the linear TD sigma^2 (z1 - r) with gain
 // a b / c + 1 - a near the target, and saturates its tanh part for large errors. It is
 // uncertain: replacing it by the linear TD (LinearTd with zeta = 0.5, which is this law with
-// a = 0) changes the paper's closed-loop ITAE by up to about 12 %.
+// a = 0) changes the paper's closed-loop ITAE by up to about 12 %. The paper's set is in
+// models/eadrc_nleso.xml and models/eadrc_leso.xml; the library has no defaults for it.
 //
 // Ports: input r; outputs z1 and z2 from the state only (see tracking_differentiator.h).
 
+#include <limits>
 #include <vector>
 
 #include "blocks/adrc/tracking_differentiator.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+// a, b, c and sigma have no neutral values: each is required.
 struct SondSettings {
-  double a = 0.97893;   // weight of the tanh term, 0..1
-  double b = 5.58718;   // slope factor inside tanh
-  double c = 8.38639;   // error scale inside tanh
-  double sigma = 26.5;  // speed factor [1/s]
+  double a = std::numeric_limits<double>::quiet_NaN();      // weight of the tanh term, 0..1
+  double b = std::numeric_limits<double>::quiet_NaN();      // slope factor inside tanh
+  double c = std::numeric_limits<double>::quiet_NaN();      // error scale inside tanh
+  double sigma = std::numeric_limits<double>::quiet_NaN();  // speed factor [1/s]
   std::vector<double> z0 = {0, 0};
 };
 
 class Sond final : public TrackingDifferentiator {
  public:
   explicit Sond(const SondSettings& settings);
-  explicit Sond(const Parameters& parameters);
   static BlockType Describe();
 
   double Acceleration(double error, double z2) const override;
 
  private:
-  double a_, b_, c_, sigma_;
+  SondSettings settings_;
 };
 
 }  // namespace blocksim

@@ -11,26 +11,25 @@
 // second-order plant; elements 1 and 2 are used, the disturbance estimate is the control law's);
 // output u0, direct feedthrough of all three.
 
+#include <string>
+
 #include "core/block.h"
 
 namespace blocksim {
 
-class ParameterRules;
-
 class StateErrorFeedback : public Block {
  public:
-  static constexpr int kTracked = 0;     // input z1
-  static constexpr int kDerivative = 1;  // input z2
-  static constexpr int kEstimate = 2;    // input xhat
-  static constexpr int kControl = 0;     // output u0
-  static constexpr int kEstimateWidth = 3;
-
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
 
   virtual double Law(double e1, double e2) const = 0;
 
  protected:
-  explicit StateErrorFeedback(const ParameterRules& rules);
+  explicit StateErrorFeedback(const std::string& type);
+
+ private:
+  int tracked_;
+  int derivative_;
+  int estimate_;
 };
 
 }  // namespace blocksim

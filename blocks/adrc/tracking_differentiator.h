@@ -10,21 +10,22 @@
 // Ports: input r; outputs z1 (tracked reference, unit of r) and z2 (its derivative, unit of r
 // per second), both from the state only, so a TD adds no direct feedthrough.
 
+#include <string>
 #include <vector>
 
 #include "core/block.h"
-#include "core/parameters.h"
+#include "core/parameter_table.h"
 
 namespace blocksim {
 
-class ParameterRules;
+// The "z0" field every TD's table holds, for the member z0 = (z1(0), z2(0)) of its settings.
+template <class Settings>
+ParameterField<Settings> InitialStateField() {
+  return Field("z0", &Settings::z0, "", "initial state (z1(0), z2(0))");
+}
 
 class TrackingDifferentiator : public Block {
  public:
-  static constexpr int kReference = 0;   // input r
-  static constexpr int kTracked = 0;     // output z1
-  static constexpr int kDerivative = 1;  // output z2
-
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcDerivatives(const Context& context, VectorRef derivatives) const override;
 
@@ -32,11 +33,12 @@ class TrackingDifferentiator : public Block {
   virtual double Acceleration(double error, double z2) const = 0;
 
  protected:
-  // `z0` = (z1(0), z2(0)), checked against `rules`.
-  TrackingDifferentiator(const ParameterRules& rules, const std::vector<double>& z0);
+  // `z0` = (z1(0), z2(0)), checked by the TD's table; its size is checked here.
+  TrackingDifferentiator(const std::string& type, const std::vector<double>& z0);
 
-  // The "z0" parameter every TD has.
-  static ParameterSpec InitialStateSpec();
+ private:
+  int reference_;
+  int tracked_;
 };
 
 }  // namespace blocksim

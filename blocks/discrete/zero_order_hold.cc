@@ -1,33 +1,31 @@
 #include "blocks/discrete/zero_order_hold.h"
 
-#include "blocks/parameter_checks.h"
-
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "ZeroOrderHold";
+const ParameterTable<ZeroOrderHoldSettings>& Table() {
+  using S = ZeroOrderHoldSettings;
+  static const ParameterTable<S> table(
+      "ZeroOrderHold",
+      {Field("period", &S::period, "s", "the time between samples").Rule(Positive()),
+       Field("offset", &S::offset, "s", "the time of the first sample").Rule(NonNegative()),
+       Field("width", &S::width, "", "the width of u and y").Rule(AtLeast(1))});
+  return table;
+}
 
 }  // namespace
 
-ZeroOrderHold::ZeroOrderHold(double period, double offset, int width) : Block(kType) {
-  DeclareInput("u", CheckWidth(kType, width));
-  DeclareOutput("y", width, "", Feedthrough::None());
-  DeclareDiscreteState(Eigen::VectorXd::Zero(width), CheckSampleTime(kType, period, offset));
+ZeroOrderHold::ZeroOrderHold(const ZeroOrderHoldSettings& settings)
+    : Block(Table().block_type()), u_(DeclareInput("u", Table().Check(settings).width)) {
+  DeclareOutput("y", settings.width, "", Feedthrough::None());
+  DeclareDiscreteState(Eigen::VectorXd::Zero(settings.width), {settings.period, settings.offset});
 }
 
-ZeroOrderHold::ZeroOrderHold(const Parameters& parameters)
-    : ZeroOrderHold(parameters.GetNumber("period"), parameters.GetNumber("offset"),
-                    parameters.GetInteger("width")) {}
-
 BlockType ZeroOrderHold::Describe() {
-  return {kType,
-          "discrete",
-          "Samples its input every period and holds the sample until the next.",
-          "at t_k = offset + k * period: x = u(t_k); y = x (0 before the first hit)",
-          {Number("period", 0.1, "s", "the time between samples"),
-           Number("offset", 0.0, "s", "the time of the first sample"),
-           Integer("width", 1, "the width of u and y")},
-          [](const Parameters& p) { return std::make_unique<ZeroOrderHold>(p); }};
+  return DescribeBlock<ZeroOrderHold>(
+      Table(), BlockCategory::kDiscrete,
+      "Samples its input every period and holds the sample until the next.",
+      "at t_k = offset + k * period: x = u(t_k); y = x (0 before the first hit)");
 }
 
 void ZeroOrderHold::CalcOutput(int, const Context& context, VectorRef output) const {
@@ -35,7 +33,7 @@ void ZeroOrderHold::CalcOutput(int, const Context& context, VectorRef output) co
 }
 
 void ZeroOrderHold::CalcDiscreteUpdate(const Context& context, VectorRef next_state) const {
-  next_state = context.input(0);
+  next_state = context.input(u_);
 }
 
 }  // namespace blocksim

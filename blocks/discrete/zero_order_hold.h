@@ -11,19 +11,26 @@
 // Ports: input u (width n, any unit) -> output y (width n, any unit; no feedthrough).
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct ZeroOrderHoldSettings {
+  double period = 0.1;  // [s]
+  double offset = 0;    // [s]
+  int width = 1;        // n
+};
+
 class ZeroOrderHold final : public Block {
  public:
-  explicit ZeroOrderHold(double period, double offset = 0, int width = 1);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit ZeroOrderHold(const Parameters& parameters);
+  explicit ZeroOrderHold(const ZeroOrderHoldSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcDiscreteUpdate(const Context& context, VectorRef next_state) const override;
+
+ private:
+  int u_;
 };
 
 }  // namespace blocksim

@@ -1,34 +1,29 @@
 #include "blocks/indices/ise.h"
 
-#include "blocks/parameter_rules.h"
-
 namespace blocksim {
 namespace {
 
-constexpr ParameterRules kRules("Ise");
+const ParameterTable<IndexWindow>& Table() {
+  static const ParameterTable<IndexWindow> table("Ise", WindowFields<IndexWindow>());
+  return table;
+}
 
 }  // namespace
 
-Ise::Ise(const IndexWindow& window) : PerformanceIndex(kRules, window) {
-  DeclareInput("r");
-  DeclareInput("y");
-}
-
-Ise::Ise(const Parameters& parameters)
-    : Ise(WindowFrom(BlockRegistry::Complete(Describe(), parameters))) {}
+Ise::Ise(const IndexWindow& window)
+    : PerformanceIndex(Table().block_type(), Table().Check(window)),
+      reference_(DeclareInput("r")),
+      output_(DeclareInput("y")) {}
 
 double Ise::Integrand(const Context& context) const {
-  const double e = context.input_value(kReference) - context.input_value(kOutput);
+  const double e = context.input_value(reference_) - context.input_value(output_);
   return e * e;
 }
 
 BlockType Ise::Describe() {
-  return {"Ise",
-          "indices",
-          "integral of squared error, (r - y)^2",
-          "J' = (r - y)^2 for t_start <= t < t_stop, else 0;  J(0) = 0",
-          WindowSpecs(),
-          [](const Parameters& p) { return std::make_unique<Ise>(p); }};
+  return DescribeBlock<Ise>(Table(), BlockCategory::kIndices,
+                            "integral of squared error, (r - y)^2",
+                            "J' = (r - y)^2 for t_start <= t < t_stop, else 0;  J(0) = 0");
 }
 
 }  // namespace blocksim

@@ -7,20 +7,20 @@
 // (performance_index.h).
 
 #include "blocks/indices/performance_index.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
 class Ise final : public PerformanceIndex {
  public:
-  static constexpr int kReference = 0;  // input r
-  static constexpr int kOutput = 1;     // input y
-
   explicit Ise(const IndexWindow& window = {});
-  explicit Ise(const Parameters& parameters);
   static BlockType Describe();
 
   double Integrand(const Context& context) const override;
+
+ private:
+  int reference_;
+  int output_;
 };
 
 }  // namespace blocksim

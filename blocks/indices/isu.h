@@ -9,19 +9,19 @@
 // Ports: input u; output J from the state only (performance_index.h).
 
 #include "blocks/indices/performance_index.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
 class Isu final : public PerformanceIndex {
  public:
-  static constexpr int kControl = 0;  // input u
-
   explicit Isu(const IndexWindow& window = {});
-  explicit Isu(const Parameters& parameters);
   static BlockType Describe();
 
   double Integrand(const Context& context) const override;
+
+ private:
+  int control_;
 };
 
 }  // namespace blocksim

@@ -5,35 +5,35 @@
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "Demux";
+const ParameterTable<DemuxSettings>& Table() {
+  static const ParameterTable<DemuxSettings> table(
+      "Demux", {Field("widths", &DemuxSettings::widths, "", "the width of each output, in order")
+                    .Structural()});
+  return table;
+}
 
 }  // namespace
 
-Demux::Demux(std::vector<int> widths) : Block(kType) {
-  widths = CheckWidths(kType, std::move(widths), "widths");
+Demux::Demux(const DemuxSettings& settings) : Block(Table().block_type()) {
+  const std::vector<int> widths =
+      CheckWidths(type(), ToIntegers(type(), Table().Check(settings).widths, "widths"), "widths");
   int offset = 0;
   for (size_t i = 0; i < widths.size(); ++i) {
     offsets_.push_back(offset);
     offset += widths[i];
     DeclareOutput("y" + std::to_string(i + 1), widths[i], "", Feedthrough::All());
   }
-  DeclareInput("u", offset);
+  u_ = DeclareInput("u", offset);
 }
 
-Demux::Demux(const Parameters& parameters)
-    : Demux(ToIntegers(kType, parameters.GetVector("widths"), "widths")) {}
-
 BlockType Demux::Describe() {
-  return {kType,
-          "math",
-          "Splits its input into consecutive pieces y1, y2, ...",
-          "[y1; y2; ...; yn] = u",
-          {Vector("widths", std::vector<double>{1, 1}, "", "the width of each output, in order")},
-          [](const Parameters& p) { return std::make_unique<Demux>(p); }};
+  return DescribeBlock<Demux>(Table(), BlockCategory::kMath,
+                              "Splits its input into consecutive pieces y1, y2, ...",
+                              "[y1; y2; ...; yn] = u");
 }
 
 void Demux::CalcOutput(int port, const Context& context, VectorRef output) const {
-  output = context.input(0).segment(offsets_[port], output.size());
+  output = context.input(u_).segment(offsets_[port], output.size());
 }
 
 }  // namespace blocksim

@@ -9,22 +9,25 @@
 #include <vector>
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct DemuxSettings {
+  // One width per output: {1, 2} splits a 3-vector into a scalar and a 2-vector.
+  std::vector<double> widths = {1, 1};
+};
+
 class Demux final : public Block {
  public:
-  // One width per output: {1, 2} splits a 3-vector into a scalar and a 2-vector.
-  explicit Demux(std::vector<int> widths);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Demux(const Parameters& parameters);
+  explicit Demux(const DemuxSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
 
  private:
   std::vector<int> offsets_;  // where each output starts in u
+  int u_;
 };
 
 }  // namespace blocksim

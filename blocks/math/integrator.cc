@@ -5,32 +5,28 @@
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "Integrator";
+const ParameterTable<IntegratorSettings>& Table() {
+  using S = IntegratorSettings;
+  static const ParameterTable<S> table(
+      "Integrator",
+      {Field("x0", &S::x0, "", "the initial value: one value for all elements, or one per element"),
+       Field("width", &S::width, "", "the width of u and y").Rule(AtLeast(1))});
+  return table;
+}
 
 }  // namespace
 
-Integrator::Integrator(Eigen::VectorXd x0) : Block(kType) {
-  DeclareContinuousState(CheckNonEmpty(kType, std::move(x0), "x0"));
-  DeclareInput("u", continuous_state_size());
-  DeclareOutput("y", continuous_state_size(), "", Feedthrough::None());
+Integrator::Integrator(const IntegratorSettings& settings) : Block(Table().block_type()) {
+  const IntegratorSettings& s = Table().Check(settings);
+  DeclareContinuousState(BroadcastInitial(type(), ToEigen(s.x0), s.width, "x0"));
+  u_ = DeclareInput("u", s.width);
+  DeclareOutput("y", s.width, "", Feedthrough::None());
 }
 
-Integrator::Integrator(double x0, int width)
-    : Integrator(Eigen::VectorXd::Constant(CheckWidth(kType, width), x0)) {}
-
-Integrator::Integrator(const Parameters& parameters)
-    : Integrator(BroadcastInitial(kType, ToEigen(parameters.GetVector("x0")),
-                                  CheckWidth(kType, parameters.GetInteger("width")), "x0")) {}
-
 BlockType Integrator::Describe() {
-  return {kType,
-          "math",
-          "Integrates its input from an initial value.",
-          "dx/dt = u, x(0) = x0, y = x",
-          {Vector("x0", std::vector<double>{0}, "",
-                  "the initial value: one value for all elements, or one per element"),
-           Integer("width", 1, "the width of u and y")},
-          [](const Parameters& p) { return std::make_unique<Integrator>(p); }};
+  return DescribeBlock<Integrator>(Table(), BlockCategory::kMath,
+                                   "Integrates its input from an initial value.",
+                                   "dx/dt = u, x(0) = x0, y = x");
 }
 
 void Integrator::CalcOutput(int, const Context& context, VectorRef output) const {
@@ -38,7 +34,7 @@ void Integrator::CalcOutput(int, const Context& context, VectorRef output) const
 }
 
 void Integrator::CalcDerivatives(const Context& context, VectorRef derivatives) const {
-  derivatives = context.input(0);
+  derivatives = context.input(u_);
 }
 
 }  // namespace blocksim

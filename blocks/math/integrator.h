@@ -7,22 +7,28 @@
 //
 // Ports: input u (width n, any unit) -> output y (width n, any unit; no feedthrough).
 
+#include <vector>
+
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct IntegratorSettings {
+  std::vector<double> x0 = {0};  // one value for every element, or one per element
+  int width = 1;                 // n
+};
+
 class Integrator final : public Block {
  public:
-  explicit Integrator(Eigen::VectorXd x0);
-  // A width-wide integrator starting at x0 in every element.
-  explicit Integrator(double x0 = 0, int width = 1);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Integrator(const Parameters& parameters);
+  explicit Integrator(const IntegratorSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcDerivatives(const Context& context, VectorRef derivatives) const override;
+
+ private:
+  int u_;
 };
 
 }  // namespace blocksim

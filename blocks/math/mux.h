@@ -9,19 +9,24 @@
 #include <vector>
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct MuxSettings {
+  // One width per input: {1, 2} stacks a scalar and a 2-vector.
+  std::vector<double> widths = {1, 1};
+};
+
 class Mux final : public Block {
  public:
-  // One width per input: {1, 2} stacks a scalar and a 2-vector.
-  explicit Mux(std::vector<int> widths);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Mux(const Parameters& parameters);
+  explicit Mux(const MuxSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
+
+ private:
+  std::vector<int> inputs_;  // u1 ... un, in stacking order
 };
 
 }  // namespace blocksim

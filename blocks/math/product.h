@@ -12,22 +12,25 @@
 #include <vector>
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct ProductSettings {
+  std::string ops = "**";  // one '*' or '/' per input, e.g. "*/" for u1 / u2
+  int width = 1;           // w
+};
+
 class Product final : public Block {
  public:
-  // `ops` has one '*' or '/' per input, e.g. "*/" for u1 / u2.
-  explicit Product(const std::string& ops = "**", int width = 1);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Product(const Parameters& parameters);
+  explicit Product(const ProductSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
 
  private:
   std::vector<double> exponents_;
+  std::vector<int> inputs_;  // u_i, whose exponent is exponents_[i]
 };
 
 }  // namespace blocksim

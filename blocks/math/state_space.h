@@ -13,11 +13,21 @@
 // Ports: input u (width m, any unit) -> output y (width p, any unit).
 
 #include <string>
+#include <vector>
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
+
+// The matrices, row-major. A, B and C describe the system and have no defaults.
+struct StateSpaceSettings {
+  std::vector<double> A = {};
+  std::vector<double> B = {};
+  std::vector<double> C = {};
+  std::vector<double> D = {0};   // p * m elements, or 0 for none
+  std::vector<double> x0 = {0};  // n values, or one for every state; empty starts from the origin
+};
 
 struct StateSpaceMatrices {
   Eigen::MatrixXd a;
@@ -28,10 +38,7 @@ struct StateSpaceMatrices {
 
 class StateSpace : public Block {
  public:
-  // x0 holds n values, or one for every state; empty starts from the origin.
-  explicit StateSpace(StateSpaceMatrices matrices, const Eigen::VectorXd& x0 = {});
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit StateSpace(const Parameters& parameters);
+  explicit StateSpace(const StateSpaceSettings& settings);
   static BlockType Describe();
 
   const StateSpaceMatrices& matrices() const { return matrices_; }
@@ -40,12 +47,14 @@ class StateSpace : public Block {
   void CalcDerivatives(const Context& context, VectorRef derivatives) const override;
 
  protected:
-  // For realisations of other descriptions (TransferFunction), registered under `type`.
+  // For realisations of other descriptions (TransferFunction), registered under `type`; the
+  // matrices' shapes must agree, and x0 is as in StateSpaceSettings.
   StateSpace(const std::string& type, StateSpaceMatrices matrices, const Eigen::VectorXd& x0);
 
  private:
   StateSpaceMatrices matrices_;
   bool feedthrough_;
+  int u_;
 };
 
 }  // namespace blocksim

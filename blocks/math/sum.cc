@@ -5,35 +5,35 @@
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "Sum";
+const ParameterTable<SumSettings>& Table() {
+  static const ParameterTable<SumSettings> table(
+      "Sum",
+      {Field("signs", &SumSettings::signs, "", "one '+' or '-' per input, e.g. \"+-\" for u1 - u2"),
+       Field("width", &SumSettings::width, "", "the width of every input and of y")
+           .Rule(AtLeast(1))});
+  return table;
+}
 
 }  // namespace
 
-Sum::Sum(const std::string& signs, int width)
-    : Block(kType), signs_(ParseOperators(kType, signs, '+', '-', "signs")) {
-  CheckWidth(kType, width);
-  for (size_t i = 0; i < signs_.size(); ++i) DeclareInput("u" + std::to_string(i + 1), width);
-  DeclareOutput("y", width, "", Feedthrough::All());
+Sum::Sum(const SumSettings& settings)
+    : Block(Table().block_type()),
+      signs_(ParseOperators(type(), Table().Check(settings).signs, '+', '-', "signs")) {
+  for (size_t i = 0; i < signs_.size(); ++i) {
+    inputs_.push_back(DeclareInput("u" + std::to_string(i + 1), settings.width));
+  }
+  DeclareOutput("y", settings.width, "", Feedthrough::All());
 }
 
-Sum::Sum(const Parameters& parameters)
-    : Sum(parameters.GetText("signs"), parameters.GetInteger("width")) {}
-
 BlockType Sum::Describe() {
-  return {kType,
-          "math",
-          "Adds and subtracts its inputs, one input u1, u2, ... per sign.",
-          "y = s_1 * u1 + ... + s_n * un, s_i = +1 for '+', -1 for '-'",
-          {Text("signs", "++", "one '+' or '-' per input, e.g. \"+-\" for u1 - u2"),
-           Integer("width", 1, "the width of every input and of y")},
-          [](const Parameters& p) { return std::make_unique<Sum>(p); }};
+  return DescribeBlock<Sum>(Table(), BlockCategory::kMath,
+                            "Adds and subtracts its inputs, one input u1, u2, ... per sign.",
+                            "y = s_1 * u1 + ... + s_n * un, s_i = +1 for '+', -1 for '-'");
 }
 
 void Sum::CalcOutput(int, const Context& context, VectorRef output) const {
   output.setZero();
-  for (size_t i = 0; i < signs_.size(); ++i) {
-    output += signs_[i] * context.input(static_cast<int>(i));
-  }
+  for (size_t i = 0; i < signs_.size(); ++i) output += signs_[i] * context.input(inputs_[i]);
 }
 
 }  // namespace blocksim

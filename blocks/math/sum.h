@@ -10,22 +10,25 @@
 #include <vector>
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct SumSettings {
+  std::string signs = "++";  // one '+' or '-' per input, e.g. "+-" for u1 - u2
+  int width = 1;             // w
+};
+
 class Sum final : public Block {
  public:
-  // `signs` has one '+' or '-' per input, e.g. "+-" for u1 - u2.
-  explicit Sum(const std::string& signs, int width = 1);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Sum(const Parameters& parameters);
+  explicit Sum(const SumSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
 
  private:
   std::vector<double> signs_;
+  std::vector<int> inputs_;  // u_i, which signs_[i] multiplies
 };
 
 }  // namespace blocksim

@@ -7,39 +7,41 @@
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "TransferFunction";
+const ParameterTable<TransferFunctionSettings>& Table() {
+  using S = TransferFunctionSettings;
+  static const ParameterTable<S> table(
+      "TransferFunction",
+      {Field("numerator", &S::numerator, "", "numerator coefficients, highest power of s first"),
+       Field("denominator", &S::denominator, "",
+             "denominator coefficients, highest power of s first; the first is nonzero")});
+  return table;
+}
 
 }  // namespace
 
-TransferFunction::TransferFunction(const std::vector<double>& numerator,
-                                   const std::vector<double>& denominator)
-    : StateSpace(kType, ControllableCanonicalForm(numerator, denominator), {}) {}
-
-TransferFunction::TransferFunction(const Parameters& parameters)
-    : TransferFunction(parameters.GetVector("numerator"), parameters.GetVector("denominator")) {}
+TransferFunction::TransferFunction(const TransferFunctionSettings& settings)
+    : StateSpace(Table().block_type(),
+                 ControllableCanonicalForm(Table().Check(settings).numerator, settings.denominator),
+                 {}) {}
 
 BlockType TransferFunction::Describe() {
-  return {kType,
-          "math",
-          "A proper SISO transfer function, realised in controllable canonical form.",
-          "G(s) = (b_0 s^n + ... + b_n) / (a_0 s^n + ... + a_n), zero initial state",
-          {Vector("numerator", std::vector<double>{1}, "",
-                  "numerator coefficients, highest power of s first"),
-           Vector("denominator", std::vector<double>{1, 1}, "",
-                  "denominator coefficients, highest power of s first; the first is nonzero")},
-          [](const Parameters& p) { return std::make_unique<TransferFunction>(p); }};
+  return DescribeBlock<TransferFunction>(
+      Table(), BlockCategory::kMath,
+      "A proper SISO transfer function, realised in controllable canonical form.",
+      "G(s) = (b_0 s^n + ... + b_n) / (a_0 s^n + ... + a_n), zero initial state");
 }
 
 StateSpaceMatrices TransferFunction::ControllableCanonicalForm(
     const std::vector<double>& numerator, const std::vector<double>& denominator) {
+  const std::string& type = Table().block_type();
   if (denominator.empty()) {
-    FailParameter(kType, "denominator", "must have at least one coefficient, got none");
+    FailParameter(type, "denominator", "must have at least one coefficient, got none");
   }
   if (denominator.front() == 0) {
-    FailParameter(kType, "denominator", "must have a nonzero leading coefficient, got 0");
+    FailParameter(type, "denominator", "must have a nonzero leading coefficient, got 0");
   }
   if (numerator.empty()) {
-    FailParameter(kType, "numerator", "must have at least one coefficient, got none");
+    FailParameter(type, "numerator", "must have at least one coefficient, got none");
   }
   // Leading zeros of the numerator do not count towards its degree.
   const auto leading_zeros = static_cast<Eigen::Index>(
@@ -48,7 +50,7 @@ StateSpaceMatrices TransferFunction::ControllableCanonicalForm(
   const auto terms = static_cast<Eigen::Index>(numerator.size()) - leading_zeros;
   const auto n = static_cast<Eigen::Index>(denominator.size()) - 1;
   if (terms - 1 > n) {
-    FailParameter(kType, "numerator",
+    FailParameter(type, "numerator",
                   "must not have a higher degree than the denominator (" + std::to_string(n) +
                       ") for the transfer function to be proper, got degree " +
                       std::to_string(terms - 1));

@@ -20,12 +20,15 @@
 
 namespace blocksim {
 
+// Coefficients from the highest power of s down: {1}, {1, 1} is 1 / (s + 1).
+struct TransferFunctionSettings {
+  std::vector<double> numerator = {1};
+  std::vector<double> denominator = {1, 1};  // the first is nonzero
+};
+
 class TransferFunction final : public StateSpace {
  public:
-  // Coefficients from the highest power of s down: {1}, {1, 1} is 1 / (s + 1).
-  TransferFunction(const std::vector<double>& numerator, const std::vector<double>& denominator);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit TransferFunction(const Parameters& parameters);
+  explicit TransferFunction(const TransferFunctionSettings& settings);
   static BlockType Describe();
 
   // The controllable canonical realisation of numerator / denominator described above.

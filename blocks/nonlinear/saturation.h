@@ -14,24 +14,28 @@
 // Ports: input u (width n, any unit) -> output y (width n, any unit; feedthrough from u).
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+// Requires lower < upper; either may be infinite for a one-sided limit.
+struct SaturationSettings {
+  double lower = -1;
+  double upper = 1;
+  int width = 1;  // n
+};
+
 class Saturation final : public Block {
  public:
-  // Requires lower < upper; either may be infinite for a one-sided limit.
-  Saturation(double lower, double upper, int width = 1);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Saturation(const Parameters& parameters);
+  explicit Saturation(const SaturationSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
 
  private:
-  double lower_;
-  double upper_;
+  SaturationSettings settings_;
+  int u_;
 };
 
 }  // namespace blocksim

@@ -1,29 +1,26 @@
 #include "blocks/nonlinear/sign.h"
 
-#include "blocks/parameter_checks.h"
-
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "Sign";
+const ParameterTable<SignSettings>& Table() {
+  static const ParameterTable<SignSettings> table(
+      "Sign", {Field("width", &SignSettings::width, "", "the width of u and y").Rule(AtLeast(1))});
+  return table;
+}
 
 }  // namespace
 
-Sign::Sign(int width) : Block(kType) {
-  DeclareInput("u", CheckWidth(kType, width));
-  DeclareOutput("y", width, "", Feedthrough::All());
-  DeclareZeroCrossings(width);
+Sign::Sign(const SignSettings& settings)
+    : Block(Table().block_type()), u_(DeclareInput("u", Table().Check(settings).width)) {
+  DeclareOutput("y", settings.width, "", Feedthrough::All());
+  DeclareZeroCrossings(settings.width);
 }
 
-Sign::Sign(const Parameters& parameters) : Sign(parameters.GetInteger("width")) {}
-
 BlockType Sign::Describe() {
-  return {kType,
-          "nonlinear",
-          "The signum of its input, with sgn(0) = 0.",
-          "y = +1 if u > 0, 0 if u = 0, -1 if u < 0",
-          {Integer("width", 1, "the width of u and y")},
-          [](const Parameters& p) { return std::make_unique<Sign>(p); }};
+  return DescribeBlock<Sign>(Table(), BlockCategory::kNonlinear,
+                             "The signum of its input, with sgn(0) = 0.",
+                             "y = +1 if u > 0, 0 if u = 0, -1 if u < 0");
 }
 
 void Sign::CalcOutput(int, const Context& context, VectorRef output) const {
@@ -31,7 +28,7 @@ void Sign::CalcOutput(int, const Context& context, VectorRef output) const {
 }
 
 void Sign::CalcZeroCrossings(const Context& context, VectorRef functions) const {
-  functions = context.input(0);
+  functions = context.input(u_);
 }
 
 }  // namespace blocksim

@@ -9,19 +9,24 @@
 // Ports: input u (width n, any unit) -> output y (width n, any unit; feedthrough from u).
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct SignSettings {
+  int width = 1;  // n
+};
+
 class Sign final : public Block {
  public:
-  explicit Sign(int width = 1);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Sign(const Parameters& parameters);
+  explicit Sign(const SignSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
+
+ private:
+  int u_;
 };
 
 }  // namespace blocksim

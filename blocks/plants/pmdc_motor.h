@@ -24,46 +24,39 @@
 //   x3 = y'' - b0 v,   y'' = w'' / N,   w'' = (Kt i' - b w' - T_L') / J,
 //
 // taking T_L' = 0: between events T_ext is piecewise constant and the friction mode is held (at
-// a step of T_ext or a friction switch, T_L' is an impulse and x3 is undefined). b0 defaults to
-// this motor's Kt / (L J N); a diagram whose observer keeps a nominal b0 while the plant's
-// constants change (the paper's Fig. 6) sets b0 here to the observer's value, so that x3 is the
-// disturbance that observer estimates.
+// a step of T_ext or a friction switch, T_L' is an impulse and x3 is undefined). b0 is required:
+// it is the observer's, not the motor's (with b0 = Kt / (L J N) of this motor, x3 holds no v),
+// and a diagram whose observer keeps a nominal b0 while the plant's constants change (the
+// paper's Fig. 6) gives the observer's value, so that x3 is the disturbance that observer
+// estimates.
 //
 // Ports: inputs v [V] (armature voltage) and T_ext [N*m] (load torque, load side); outputs
 // y [rad/s] (load speed), w [rad/s] (motor speed), i [A] (current), all from the state only;
 // dw [rad/s^2] (w') and dy [rad/s^2] (y' = w' / N), which read T_ext; x3 [rad/s^2], which reads
 // v and T_ext.
 
+#include <limits>
+
 #include "blocks/plants/pmdc_constants.h"
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
-struct PmdcMotorSettings {
-  PmdcConstants motor = {};
-  double Fc = 1;  // Coulomb friction torque at the load side [N*m]
-  double w0 = 0;  // initial motor speed [rad/s]
-  double i0 = 0;  // initial current [A]
-  double b0 = 0;  // input gain that the x3 output is relative to; 0: motor.InputGain()
+// The NaNs are placeholders for required values.
+struct PmdcMotorSettings : PmdcConstants {
+  double Fc = std::numeric_limits<double>::quiet_NaN();  // Coulomb friction at the load [N*m]
+  double w0 = 0;                                         // initial motor speed [rad/s]
+  double i0 = 0;                                         // initial current [A]
+  double b0 = std::numeric_limits<double>::quiet_NaN();  // input gain x3 is relative to
 };
 
 class PmdcMotor final : public Block {
  public:
-  static constexpr int kVoltage = 0;            // input v
-  static constexpr int kExternalTorque = 1;     // input T_ext
-  static constexpr int kLoadSpeed = 0;          // output y
-  static constexpr int kMotorSpeed = 1;         // output w
-  static constexpr int kCurrent = 2;            // output i
-  static constexpr int kMotorAcceleration = 3;  // output dw
-  static constexpr int kLoadAcceleration = 4;   // output dy
-  static constexpr int kDisturbance = 5;        // output x3
-
   explicit PmdcMotor(const PmdcMotorSettings& settings);
-  explicit PmdcMotor(const Parameters& parameters);
   static BlockType Describe();
 
-  double b0() const { return b0_; }
+  double b0() const { return settings_.b0; }
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcDerivatives(const Context& context, VectorRef derivatives) const override;
@@ -76,9 +69,14 @@ class PmdcMotor final : public Block {
   // i' = (-R i + v - Kb w) / L.
   double CurrentRate(const Context& context) const;
 
-  PmdcConstants c_;
-  double Fc_;
-  double b0_;
+  PmdcMotorSettings settings_;
+  int voltage_;
+  int external_torque_;
+  int load_speed_;
+  int motor_speed_;
+  int current_;
+  int motor_acceleration_;
+  int load_acceleration_;
 };
 
 }  // namespace blocksim

@@ -17,26 +17,18 @@
 
 #include "blocks/plants/pmdc_constants.h"
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
-struct PmdcMotorBrunovskySettings {
-  PmdcConstants motor = {};
+struct PmdcMotorBrunovskySettings : PmdcConstants {
   double w0 = 0;   // initial x1 = w [rad/s]
   double dw0 = 0;  // initial x2 = w' [rad/s^2]
 };
 
 class PmdcMotorBrunovsky final : public Block {
  public:
-  static constexpr int kVoltage = 0;            // input v
-  static constexpr int kDisturbance = 1;        // input d
-  static constexpr int kLoadSpeed = 0;          // output y
-  static constexpr int kMotorSpeed = 1;         // output w
-  static constexpr int kMotorAcceleration = 2;  // output dw
-
   explicit PmdcMotorBrunovsky(const PmdcMotorBrunovskySettings& settings);
-  explicit PmdcMotorBrunovsky(const Parameters& parameters);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
@@ -47,6 +39,10 @@ class PmdcMotorBrunovsky final : public Block {
   double a1_;  // coefficient of x1: (R b + Kt Kb) / (L J)
   double a2_;  // coefficient of x2: (L b + R J) / (L J)
   double g_;   // input gain Kt / (L J)
+  int voltage_;
+  int disturbance_;
+  int load_speed_;
+  int motor_speed_;
 };
 
 }  // namespace blocksim

@@ -3,21 +3,20 @@
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "Clock";
+const ParameterTable<ClockSettings>& Table() {
+  static const ParameterTable<ClockSettings> table("Clock", {});
+  return table;
+}
 
 }  // namespace
 
-Clock::Clock() : Block(kType) { DeclareOutput("y", 1, "s", Feedthrough::None()); }
-
-Clock::Clock(const Parameters&) : Clock() {}
+Clock::Clock(const ClockSettings& settings) : Block(Table().block_type()) {
+  Table().Check(settings);
+  DeclareOutput("y", 1, "s", Feedthrough::None());
+}
 
 BlockType Clock::Describe() {
-  return {kType,
-          "sources",
-          "The simulation time.",
-          "y = t",
-          {},
-          [](const Parameters& p) { return std::make_unique<Clock>(p); }};
+  return DescribeBlock<Clock>(Table(), BlockCategory::kSources, "The simulation time.", "y = t");
 }
 
 void Clock::CalcOutput(int, const Context& context, VectorRef output) const {

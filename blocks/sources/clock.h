@@ -6,14 +6,16 @@
 // Ports: output y (width 1, s).
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+// The clock has no parameters.
+struct ClockSettings {};
+
 class Clock final : public Block {
  public:
-  Clock();
-  explicit Clock(const Parameters& parameters);
+  explicit Clock(const ClockSettings& settings = {});
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;

@@ -5,25 +5,24 @@
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "Constant";
+const ParameterTable<ConstantSettings>& Table() {
+  static const ParameterTable<ConstantSettings> table(
+      "Constant",
+      {Field("value", &ConstantSettings::value, "", "the output; its length sets the width")});
+  return table;
+}
 
 }  // namespace
 
-Constant::Constant(Eigen::VectorXd value)
-    : Block(kType), value_(CheckNonEmpty(kType, std::move(value), "value")) {
+Constant::Constant(const ConstantSettings& settings)
+    : Block(Table().block_type()),
+      value_(CheckNonEmpty(type(), ToEigen(Table().Check(settings).value), "value")) {
   DeclareOutput("y", static_cast<int>(value_.size()), "", Feedthrough::None());
 }
 
-Constant::Constant(const Parameters& parameters)
-    : Constant(ToEigen(parameters.GetVector("value"))) {}
-
 BlockType Constant::Describe() {
-  return {kType,
-          "sources",
-          "A fixed value, scalar or vector.",
-          "y = value",
-          {Vector("value", std::vector<double>{1}, "", "the output; its length sets the width")},
-          [](const Parameters& p) { return std::make_unique<Constant>(p); }};
+  return DescribeBlock<Constant>(Table(), BlockCategory::kSources,
+                                 "A fixed value, scalar or vector.", "y = value");
 }
 
 void Constant::CalcOutput(int, const Context&, VectorRef output) const { output = value_; }

@@ -5,17 +5,20 @@
 //
 // Ports: output y (width = number of elements of value, any unit).
 
+#include <vector>
+
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct ConstantSettings {
+  std::vector<double> value = {1};  // at least one element; their number sets the width
+};
+
 class Constant final : public Block {
  public:
-  explicit Constant(Eigen::VectorXd value);
-  explicit Constant(double value) : Constant(Eigen::VectorXd::Constant(1, value)) {}
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Constant(const Parameters& parameters);
+  explicit Constant(const ConstantSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;

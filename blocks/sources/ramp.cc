@@ -3,39 +3,41 @@
 namespace blocksim {
 namespace {
 
-constexpr char kType[] = "Ramp";
+const ParameterTable<RampSettings>& Table() {
+  using S = RampSettings;
+  static const ParameterTable<S> table(
+      "Ramp", {Field("start", &S::start, "s", "the time the ramp starts"),
+               Field("slope", &S::slope, "1/s", "the rate of rise, in output units per second"),
+               Field("initial", &S::initial, "", "the output before the start")});
+  return table;
+}
 
 }  // namespace
 
-Ramp::Ramp(double start, double slope, double initial)
-    : Block(kType), start_(start), slope_(slope), initial_(initial) {
+Ramp::Ramp(const RampSettings& settings)
+    : Block(Table().block_type()), settings_(Table().Check(settings)) {
   DeclareOutput("y", 1, "", Feedthrough::None());
   DeclareZeroCrossings(1);
 }
 
-Ramp::Ramp(const Parameters& parameters)
-    : Ramp(parameters.GetNumber("start"), parameters.GetNumber("slope"),
-           parameters.GetNumber("initial")) {}
-
 BlockType Ramp::Describe() {
-  return {kType,
-          "sources",
-          "Holds its initial output until a start time, then rises with a constant slope.",
-          "y = initial for t < start, initial + slope * (t - start) for t >= start",
-          {Number("start", 0.0, "s", "the time the ramp starts"),
-           Number("slope", 1.0, "1/s", "the rate of rise, in output units per second"),
-           Number("initial", 0.0, "", "the output before the start")},
-          [](const Parameters& p) { return std::make_unique<Ramp>(p); }};
+  return DescribeBlock<Ramp>(
+      Table(), BlockCategory::kSources,
+      "Holds its initial output until a start time, then rises with a constant slope.",
+      "y = initial for t < start, initial + slope * (t - start) for t >= start");
 }
 
 void Ramp::CalcOutput(int, const Context& context, VectorRef output) const {
-  output[0] = context.mode(0) < 0 ? initial_ : initial_ + slope_ * (context.time() - start_);
+  const RampSettings& s = settings_;
+  output[0] = context.mode(0) < 0 ? s.initial : s.initial + s.slope * (context.time() - s.start);
 }
 
 void Ramp::CalcZeroCrossings(const Context& context, VectorRef functions) const {
-  functions[0] = context.time() - start_;
+  functions[0] = context.time() - settings_.start;
 }
 
-double Ramp::NextTimeEvent(double time) const { return time < start_ ? start_ : kNever; }
+double Ramp::NextTimeEvent(double time) const {
+  return time < settings_.start ? settings_.start : kNever;
+}
 
 }  // namespace blocksim

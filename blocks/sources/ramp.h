@@ -11,15 +11,19 @@
 // Ports: output y (width 1, any unit).
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct RampSettings {
+  double start = 0;    // [s]
+  double slope = 1;    // [1/s], output units per second
+  double initial = 0;  // the output before the start
+};
+
 class Ramp final : public Block {
  public:
-  Ramp(double start, double slope, double initial);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Ramp(const Parameters& parameters);
+  explicit Ramp(const RampSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
@@ -27,9 +31,7 @@ class Ramp final : public Block {
   double NextTimeEvent(double time) const override;
 
  private:
-  double start_;
-  double slope_;
-  double initial_;
+  RampSettings settings_;
 };
 
 }  // namespace blocksim

@@ -6,25 +6,26 @@
 // Ports: output y (width 1, any unit).
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct SineSettings {
+  double amplitude = 1;
+  double frequency = 1;  // angular [rad/s]
+  double phase = 0;      // [rad]
+  double bias = 0;
+};
+
 class Sine final : public Block {
  public:
-  // `frequency` is angular [rad/s], `phase` in rad.
-  Sine(double amplitude, double frequency, double phase = 0, double bias = 0);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Sine(const Parameters& parameters);
+  explicit Sine(const SineSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
 
  private:
-  double amplitude_;
-  double frequency_;
-  double phase_;
-  double bias_;
+  SineSettings settings_;
 };
 
 }  // namespace blocksim

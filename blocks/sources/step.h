@@ -11,15 +11,19 @@
 // Ports: output y (width 1, any unit).
 
 #include "core/block.h"
-#include "core/block_registry.h"
+#include "core/block_type.h"
 
 namespace blocksim {
 
+struct StepSettings {
+  double time = 1;  // [s]
+  double before = 0;
+  double after = 1;
+};
+
 class Step final : public Block {
  public:
-  Step(double time, double before, double after);
-  // From parameters completed with their defaults (BlockRegistry::Make does that).
-  explicit Step(const Parameters& parameters);
+  explicit Step(const StepSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
@@ -27,9 +31,7 @@ class Step final : public Block {
   double NextTimeEvent(double time) const override;
 
  private:
-  double time_;
-  double before_;
-  double after_;
+  StepSettings settings_;
 };
 
 }  // namespace blocksim

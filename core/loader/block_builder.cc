@@ -63,9 +63,9 @@ BuiltBlock BuildBlock(const BlockSpec& spec, const std::string& full_name, const
     }
   }
   try {
-    Parameters complete = BlockRegistry::Complete(*type, given);
-    std::unique_ptr<Block> made = type->make(complete);
-    return {std::move(made), {full_name, type->name, std::move(complete), spec.origin}};
+    BlockRegistry::Made made = registry.MakeWithRecipe(type->name, given);
+    BlockInstance instance{full_name, type->name, made.recipe.parameters, spec.origin};
+    return {std::move(made.block), std::move(made.recipe), std::move(instance)};
   } catch (const ParameterError& e) {
     throw ParameterError(e.parameter(), block + ": " + e.message(), spec.origin);
   } catch (const Error& e) {

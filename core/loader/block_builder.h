@@ -16,6 +16,7 @@ namespace blocksim {
 
 struct BuiltBlock {
   std::unique_ptr<Block> block;
+  BlockRecipe recipe;
   BlockInstance instance;
 };
 

@@ -36,7 +36,7 @@ Diagram DiagramBuilder::BuildFile(const DiagramSpec& spec, const Scope& scope,
       AddModelBlock(diagram, spec, block, scope, full_name);
     } else {
       BuiltBlock built = BuildBlock(block, full_name, scope, registry_, run_seed_);
-      diagram.Add(block.name, std::move(built.block), block.origin);
+      diagram.Add(block.name, std::move(built.block), std::move(built.recipe), block.origin);
       instances_.push_back(std::move(built.instance));
     }
   }

@@ -14,9 +14,9 @@
 #include "blocks/adrc/leso.h"
 #include "blocks/adrc/nleso.h"
 #include "blocks/adrc/sond.h"
-#include "blocks/plants/pmdc_motor.h"
 #include "blocks/indices/isu.h"
 #include "blocks/indices/itae.h"
+#include "blocks/plants/pmdc_motor.h"
 #include "blocks/standard_blocks.h"
 #include "core/compiled_model.h"
 #include "core/simulator.h"
@@ -28,9 +28,8 @@ using namespace blocksim;
 // The electrical energy the motor draws: E = int v i dt [J].
 class EnergyMeter final : public Block {
  public:
-  EnergyMeter() : Block("EnergyMeter") {
-    DeclareInput("v", 1, "V");
-    DeclareInput("i", 1, "A");
+  EnergyMeter()
+      : Block("EnergyMeter"), v_(DeclareInput("v", 1, "V")), i_(DeclareInput("i", 1, "A")) {
     DeclareOutput("E", 1, "J", Feedthrough::None());
     DeclareContinuousState(Eigen::VectorXd::Zero(1), {"E"});
   }
@@ -39,8 +38,12 @@ class EnergyMeter final : public Block {
     output[0] = context.continuous_state()[0];
   }
   void CalcDerivatives(const Context& context, VectorRef derivatives) const override {
-    derivatives[0] = context.input_value(0) * context.input_value(1);
+    derivatives[0] = context.input_value(v_) * context.input_value(i_);
   }
+
+ private:
+  int v_;
+  int i_;
 };
 
 enum class Observer { kNleso, kLeso };
@@ -53,17 +56,38 @@ Diagram BuildFig4(Observer observer) {
   d.Add("load", registry.Make("Step", {{"time", 5.0}, {"before", 0.0}, {"after", 2.0}}));
   d.Add("limiter", registry.Make("Saturation", {{"lower", -12.0}, {"upper", 12.0}}));
 
-  // The ADRC blocks, with the paper's parameters (Section 6) as their defaults.
-  d.Add<Sond>("td", SondSettings{});
-  d.Add<AdrcLaw>("law", AdrcLawSettings{});
-  d.Add<PmdcMotor>("motor", PmdcMotorSettings{});
+  // The ADRC blocks with the paper's parameters (Section 6): library blocks have no plant or
+  // controller of their own to default to.
+  PmdcMotorSettings motor;
+  static_cast<PmdcConstants&>(motor) = {
+      .R = 0.1557, .L = 0.82, .Kb = 1.185, .Kt = 1.1882, .J = 0.2752, .b = 0.3922, .N = 3};
+  motor.Fc = 1;
+  const double b0 = motor.InputGain();
+  motor.b0 = b0;
+  d.Add<PmdcMotor>("motor", motor);
+  d.Add<Sond>("td", SondSettings{.a = 0.97893, .b = 5.58718, .c = 8.38639, .sigma = 26.5});
+  d.Add<AdrcLaw>("law", AdrcLawSettings{.b0 = b0});
   if (observer == Observer::kNleso) {
     NlesoSettings eso;
+    eso.w0 = 35;
+    eso.b0 = b0;
     eso.x0 = {0.5, 0, 0};  // the paper's peaking test: xhat1(0) = 0.5
+    eso.c = {0.5, 0.125, 0.0625};
+    eso.K_alpha = 0.99927;
+    eso.alpha = 0.301361;
+    eso.K_beta = 0.38;
+    eso.beta_exponent = 0.305151;
     d.Add<Nleso>("eso", eso);
-    d.Add<Inlsef>("sef", InlsefSettings{});
+    d.Add<Inlsef>("sef", InlsefSettings{.k11 = 1.95599,
+                                        .k12 = 1.22208,
+                                        .k21 = 0.50231,
+                                        .k22 = 3.2652,
+                                        .mu1 = 4.92537,
+                                        .mu2 = 3.74434,
+                                        .alpha1 = 0.693947,
+                                        .alpha2 = 0.770208});
   } else {
-    d.Add<Leso>("eso", LesoSettings{.x0 = {0.5, 0, 0}});
+    d.Add<Leso>("eso", LesoSettings{.w0 = 35, .b0 = b0, .x0 = {0.5, 0, 0}});
     d.Add<Inlsef>("sef", InlsefSettings{.k11 = 1.76353,
                                         .k12 = 0.719549,
                                         .k21 = 0.762186,

@@ -1,15 +1,18 @@
 #pragma once
-// Helpers shared by the block tests: vectors from literals, element-wise comparison and
-// parameter-error checks.
+// Helpers shared by the block tests: vectors from literals, element-wise comparison,
+// parameter-error checks and registered examples with one parameter changed.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <initializer_list>
 #include <string>
+#include <utility>
 
-#include "core/eigen_types.h"
+#include "blocks/standard_blocks.h"
 #include "core/base/errors.h"
+#include "core/eigen_types.h"
+#include "core/parameters.h"
 
 namespace blocksim::testing {
 
@@ -55,6 +58,15 @@ void ExpectParameterError(Make&& make, const std::string& parameter, const std::
     EXPECT_NE(e.message().find("'" + parameter + "'"), std::string::npos) << e.message();
     EXPECT_NE(e.message().find(rule), std::string::npos) << e.message();
   }
+}
+
+// The example parameters `type` is registered with, with `name` set to `value`: a working set
+// with one change, for tests of the registry path.
+inline Parameters ExampleWith(const std::string& type, const std::string& name,
+                              ParameterValue value) {
+  Parameters parameters = StandardBlocks().Find(type)->example;
+  parameters.Set(name, std::move(value));
+  return parameters;
 }
 
 }  // namespace blocksim::testing

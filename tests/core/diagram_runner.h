@@ -11,9 +11,11 @@
 
 namespace blocksim::testing {
 
+// With its recipe, so that a run may tune it.
 inline Block& AddBlock(Diagram& diagram, const std::string& name, const std::string& type,
                        const Parameters& parameters = {}) {
-  return diagram.Add(name, StandardBlocks().Make(type, parameters));
+  BlockRegistry::Made made = StandardBlocks().MakeWithRecipe(type, parameters);
+  return diagram.Add(name, std::move(made.block), std::move(made.recipe));
 }
 
 struct RunResult {

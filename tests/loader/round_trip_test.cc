@@ -21,10 +21,10 @@ Diagram FirstOrder(double tau, double k) {
   Diagram lag("first_order");
   lag.AddInport("r");
   lag.AddOutport("y");
-  lag.Add<TestGain>("in", k / tau);
-  lag.Add<TestGain>("fb", 1 / tau);
-  lag.Add<TestSum>("err", "+-");
-  lag.Add<TestIntegrator>("x", 0.0);
+  lag.Add<TestGain>("in", TestGainSettings{.k = k / tau});
+  lag.Add<TestGain>("fb", TestGainSettings{.k = 1 / tau});
+  lag.Add<TestSum>("err", TestSumSettings{.signs = "+-"});
+  lag.Add<TestIntegrator>("x", TestIntegratorSettings{});
   lag.Connect("r", "in.u");
   lag.Connect("in.y", "err.u1");
   lag.Connect("x.y", "fb.u");
@@ -45,10 +45,10 @@ Diagram CascadeStep() {
   cascade.Connect("stage2.y", "y");
 
   Diagram top("cascade_step");
-  top.Add<TestNoise>("src", 1.0, static_cast<int>(DeriveBlockSeed(42, "src")));
+  top.Add<TestNoise>("src", TestNoiseSettings{.mean = 1, .seed = DeriveBlockSeed(42, "src.seed")});
   top.AddSubsystem("plant", std::move(cascade));
-  top.Add<TestPolynomial>("shape", std::vector<double>{0, 1, -0.5});
-  top.Add<TestRepeat>("fan", 3);
+  top.Add<TestPolynomial>("shape", TestPolynomialSettings{.c = {0, 1, -0.5}});
+  top.Add<TestRepeat>("fan", TestRepeatSettings{.n = 3});
   top.Connect("src.y", "plant.r");
   top.Connect("plant.y", "shape.u");
   top.Connect("shape.y", "fan.u");

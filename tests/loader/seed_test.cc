@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdint>
+
 #include "tests/loader/loader_test_util.h"
 #include "tests/loader/test_blocks.h"
 
@@ -16,13 +18,14 @@ TEST(SeedTest, Fnv1aMatchesPublishedTestVectors) {
 }
 
 TEST(SeedTest, BlockSeedHashesTheRunSeedBytesThenTheName) {
-  const std::string bytes = std::string("\x2a\x01\0\0\0\0\0\0", 8) + "plant/noise";
-  EXPECT_EQ(DeriveBlockSeed(0x12a, "plant/noise"), Fnv1a64(bytes) % 1000000000ull);
+  // The whole 64-bit hash, which a seed parameter holds exactly.
+  const std::string bytes = std::string("\x2a\x01\0\0\0\0\0\0", 8) + "plant/noise.seed";
+  EXPECT_EQ(DeriveBlockSeed(0x12a, "plant/noise.seed"), Fnv1a64(bytes));
 }
 
-int SeedOf(const LoadedDiagram& loaded, const std::string& full_name) {
+std::uint64_t SeedOf(const LoadedDiagram& loaded, const std::string& full_name) {
   for (const BlockInstance& instance : loaded.blocks) {
-    if (instance.full_name == full_name) return instance.parameters.GetInteger("seed");
+    if (instance.full_name == full_name) return instance.parameters.GetSeed("seed");
   }
   throw std::runtime_error("no block " + full_name);
 }
@@ -47,10 +50,11 @@ class DiagramSeedTest : public testing::Test {
 TEST_F(DiagramSeedTest, UnsetSeedsComeFromTheRunSeedAndTheFullName) {
   const LoadedDiagram loaded = Load(Write("<simulation seed=\"7\"/>"));
   EXPECT_EQ(loaded.seed, 7u);
-  EXPECT_EQ(SeedOf(loaded, "n1"), static_cast<int>(DeriveBlockSeed(7, "n1")));
-  EXPECT_EQ(SeedOf(loaded, "m/n"), static_cast<int>(DeriveBlockSeed(7, "m/n")));
+  // Each seed parameter is named by its block's full name and its own name.
+  EXPECT_EQ(SeedOf(loaded, "n1"), DeriveBlockSeed(7, "n1.seed"));
+  EXPECT_EQ(SeedOf(loaded, "m/n"), DeriveBlockSeed(7, "m/n.seed"));
   EXPECT_NE(SeedOf(loaded, "n1"), SeedOf(loaded, "n2"));
-  EXPECT_EQ(SeedOf(loaded, "fixed"), 5);  // a seed the diagram sets is kept
+  EXPECT_EQ(SeedOf(loaded, "fixed"), 5u);  // a seed the diagram sets is kept
   // The block itself receives the seed.
   for (const Diagram::BlockEntry& entry : loaded.diagram.blocks()) {
     if (entry.name == "n2") {
@@ -74,14 +78,28 @@ TEST_F(DiagramSeedTest, OptionSeedOverridesTheDiagramsAndChangesTheBlocks) {
   options.seed = 8;
   const LoadedDiagram loaded = Load(path, options);
   EXPECT_EQ(loaded.seed, 8u);
-  EXPECT_EQ(SeedOf(loaded, "n1"), static_cast<int>(DeriveBlockSeed(8, "n1")));
+  EXPECT_EQ(SeedOf(loaded, "n1"), DeriveBlockSeed(8, "n1.seed"));
   EXPECT_NE(SeedOf(loaded, "n1"), SeedOf(Load(path), "n1"));
 }
 
 TEST_F(DiagramSeedTest, RunSeedDefaultsToOne) {
   const LoadedDiagram loaded = Load(Write(""));
   EXPECT_EQ(loaded.seed, 1u);
-  EXPECT_EQ(SeedOf(loaded, "n1"), static_cast<int>(DeriveBlockSeed(1, "n1")));
+  EXPECT_EQ(SeedOf(loaded, "n1"), DeriveBlockSeed(1, "n1.seed"));
+}
+
+TEST_F(DiagramSeedTest, SeedsAreExactOverTheWholeRange) {
+  // 2^64 - 1 and 2^53 + 1 are no doubles; a seed written in the diagram reaches the block as the
+  // 64-bit word it is.
+  const LoadedDiagram loaded = Load(files_.Write("d.xml", R"(<diagram><blocks>
+  <block name="top" type="Noise" seed="18446744073709551615"/>
+  <block name="odd" type="Noise" seed="9007199254740993"/>
+</blocks></diagram>)"));
+  EXPECT_EQ(SeedOf(loaded, "top"), 18446744073709551615ull);
+  EXPECT_EQ(SeedOf(loaded, "odd"), 9007199254740993ull);
+  for (const Diagram::BlockEntry& entry : loaded.diagram.blocks()) {
+    EXPECT_EQ(dynamic_cast<const TestNoise&>(*entry.block).seed(), SeedOf(loaded, entry.name));
+  }
 }
 
 }  // namespace

@@ -25,12 +25,8 @@ PaperRun Run(const std::string& name, std::optional<double> step = std::nullopt)
   simulator.Run();
   PaperRun run;
   run.log = simulator.log();
-  for (int leaf = 0; leaf < model.num_blocks(); ++leaf) {
-    const BlockType* type = StandardBlocks().Find(model.block(leaf).type());
-    if (type && type->category == "indices") {
-      run.indices[model.block_name(leaf)] =
-          simulator.SignalValue(model.FindSignal(model.block_name(leaf) + ".J"));
-    }
+  for (const auto& [leaf, port] : model.PerformanceIndexOutputs()) {
+    run.indices[model.block_name(leaf)] = simulator.SignalValue(model.SlotOf(leaf, port));
   }
   return run;
 }

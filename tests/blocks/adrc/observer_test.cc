@@ -7,12 +7,14 @@
 #include "blocks/adrc/han_eso.h"
 #include "blocks/adrc/leso.h"
 #include "blocks/adrc/nleso.h"
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
 namespace blocksim {
 namespace {
 
+using testing::ExampleWith;
 using testing::ExpectParameterError;
 using testing::Vec;
 using testing::VectorNear;
@@ -20,9 +22,7 @@ using testing::VectorNear;
 Eigen::VectorXd Rate(const ExtendedStateObserver& eso, const Eigen::VectorXd& xhat, double y,
                      double u) {
   BlockHarness h(eso);
-  h.SetInput(ExtendedStateObserver::kMeasurement, y)
-      .SetInput(ExtendedStateObserver::kControl, u)
-      .SetContinuousState(xhat);
+  h.SetInput("y", y).SetInput("u", u).SetContinuousState(xhat);
   return h.Derivatives();
 }
 
@@ -52,20 +52,21 @@ TEST(Leso, ExplicitGains) {
 }
 
 TEST(Leso, PaperGainsAndInitialEstimate) {
-  const Leso eso(LesoSettings{.x0 = {0.5, 0, 0}});
+  const Leso eso(LesoSettings{.w0 = 35, .b0 = 1.75, .x0 = {0.5, 0, 0}});
   EXPECT_TRUE(VectorNear(eso.beta(), Vec({105, 3675, 42875}), 1e-9));  // Section 6
-  EXPECT_NEAR(eso.b0(), 1.75512, 5e-6);                                // Kt / (L J N)
+  EXPECT_EQ(eso.b0(), 1.75);
   EXPECT_TRUE(VectorNear(eso.continuous_initial_state(), Vec({0.5, 0, 0}), 0));
-  EXPECT_TRUE(VectorNear(Leso(LesoSettings{}).continuous_initial_state(), Vec({0, 0, 0}), 0));
+  EXPECT_TRUE(VectorNear(Leso(LesoSettings{.w0 = 35, .b0 = 1.75}).continuous_initial_state(),
+                         Vec({0, 0, 0}), 0));
 }
 
 TEST(Leso, EstimateIsTheStateWithoutFeedthrough) {
-  const Leso eso(LesoSettings{});
+  const Leso eso(LesoSettings{.w0 = 35, .b0 = 1.75});
   BlockHarness h(eso);
   h.SetContinuousState(Vec({1, -2, 3}));
-  EXPECT_TRUE(VectorNear(h.Output(0), Vec({1, -2, 3}), 0));
-  EXPECT_FALSE(eso.output_port(0).feedthrough.DependsOn(ExtendedStateObserver::kMeasurement));
-  EXPECT_FALSE(eso.output_port(0).feedthrough.DependsOn(ExtendedStateObserver::kControl));
+  EXPECT_TRUE(VectorNear(h.Output("xhat"), Vec({1, -2, 3}), 0));
+  EXPECT_FALSE(eso.output_port(0).feedthrough.DependsOn(eso.FindInput("y")));
+  EXPECT_FALSE(eso.output_port(0).feedthrough.DependsOn(eso.FindInput("u")));
 }
 
 // The error e = x - xhat of a Leso on an exact integrator chain obeys e' = M e, where M is the
@@ -74,7 +75,7 @@ TEST(Leso, EstimateIsTheStateWithoutFeedthrough) {
 TEST(Leso, ErrorPolesAllAtMinusW0) {
   for (int n = 1; n <= 5; ++n) {
     for (double w0 : {3.0, 35.0}) {
-      const Leso eso(LesoSettings{.order = n, .w0 = w0});
+      const Leso eso(LesoSettings{.order = n, .w0 = w0, .b0 = 1.75});
       Eigen::MatrixXd m(n + 1, n + 1);
       for (int j = 0; j <= n; ++j) {
         m.col(j) = Rate(eso, Eigen::VectorXd::Unit(n + 1, j), 0, 0);
@@ -90,13 +91,33 @@ TEST(Leso, ErrorPolesAllAtMinusW0) {
 }
 
 TEST(Leso, ParameterErrors) {
-  ExpectParameterError([] { Leso(LesoSettings{.order = 0}); }, "order");
-  ExpectParameterError([] { Leso(LesoSettings{.w0 = 0}); }, "w0");
-  ExpectParameterError([] { Leso(LesoSettings{.beta = {1, 2}}); }, "beta");
-  ExpectParameterError([] { Leso(LesoSettings{.beta = {1, -2, 3}}); }, "beta");
-  ExpectParameterError([] { Leso(LesoSettings{.b0 = INFINITY}); }, "b0");
-  ExpectParameterError([] { Leso(LesoSettings{.x0 = {0.5}}); }, "x0");
-  ExpectParameterError([] { Leso(Parameters{{"order", 1.5}}); }, "order");
+  ExpectParameterError([] { Leso(LesoSettings{.order = 0, .w0 = 35, .b0 = 1}); }, "order",
+                       "must be from 1 to 64");
+  ExpectParameterError([] { Leso(LesoSettings{.order = 65, .w0 = 35, .b0 = 1}); }, "order");
+  ExpectParameterError([] { Leso(LesoSettings{.w0 = 0, .b0 = 1}); }, "w0",
+                       "must be positive when beta is empty");
+  ExpectParameterError([] { Leso(LesoSettings{.w0 = -1, .b0 = 1}); }, "w0", "must be non-negative");
+  ExpectParameterError([] { Leso(LesoSettings{.beta = {1, 2}, .b0 = 1}); }, "beta");
+  ExpectParameterError(
+      [] {
+        Leso(LesoSettings{.beta = {1, -2, 3}, .b0 = 1});
+      },
+      "beta", "must be positive and finite in every element");
+  ExpectParameterError([] { Leso(LesoSettings{.w0 = 35, .b0 = INFINITY}); }, "b0",
+                       "must be finite");
+  ExpectParameterError([] { Leso(LesoSettings{.w0 = 35, .b0 = 1, .x0 = {0.5}}); }, "x0");
+  ExpectParameterError([] { StandardBlocks().Make("Leso", ExampleWith("Leso", "order", 1.5)); },
+                       "order", "whole number");
+}
+
+// b0 is the plant's: an observer without it is an error naming b0 and the type, on both paths.
+TEST(Leso, B0IsRequired) {
+  ExpectParameterError([] { Leso(LesoSettings{.w0 = 35}); }, "b0", "of Leso is required");
+  ExpectParameterError(
+      [] {
+        StandardBlocks().Make("Leso", {{"w0", 35.0}});
+      },
+      "b0", "Leso needs parameter 'b0'");
 }
 
 // n = 2, w0 = 2: beta = (3, 3 * 2, 4) = (3, 6, 4); c = (1, 0.5, 0.25); K_alpha = 2,
@@ -126,14 +147,27 @@ TEST(Nleso, HandWorkedRates) {
   EXPECT_TRUE(VectorNear(Rate(eso, Vec({1, 2, 3}), 1, 0.5), Vec({2, 4, 0}), 0));
 }
 
+// The paper's NLESO (Section 6), as models/eadrc_nleso.xml sets it.
+NlesoSettings PaperNleso() {
+  NlesoSettings s;
+  s.w0 = 35;
+  s.b0 = 1.75512;
+  s.c = {0.5, 0.125, 0.0625};
+  s.K_alpha = 0.99927;
+  s.alpha = 0.301361;
+  s.K_beta = 0.38;
+  s.beta_exponent = 0.305151;
+  return s;
+}
+
 TEST(Nleso, PaperGains) {
-  const Nleso eso(NlesoSettings{});
+  const Nleso eso(PaperNleso());
   EXPECT_TRUE(VectorNear(eso.beta(), Vec({3, 105, 1225}), 1e-9));  // Section 6
 }
 
 // g is odd, g(0) = 0, and continuous at 0 despite the infinite slope of |x|^alpha sgn(x).
 TEST(Nleso, GIsOddAndVanishesAtZero) {
-  const Nleso eso(NlesoSettings{});
+  const Nleso eso(PaperNleso());
   EXPECT_EQ(eso.G(0), 0);
   std::mt19937 random(11);
   std::uniform_real_distribution<double> x(-100, 100);
@@ -176,24 +210,33 @@ TEST(Nleso, ReducesToLeso) {
 }
 
 TEST(Nleso, ParameterErrors) {
-  NlesoSettings three_weights;
+  NlesoSettings three_weights = PaperNleso();
   three_weights.order = 3;  // c keeps the paper's 3 weights, but order 3 needs 4
-  ExpectParameterError([&] { Nleso{three_weights}; }, "c");
-  NlesoSettings zero_alpha;
+  ExpectParameterError([&] { Nleso{three_weights}; }, "c", "needs 4 values");
+  NlesoSettings zero_alpha = PaperNleso();
   zero_alpha.alpha = 0;
-  ExpectParameterError([&] { Nleso{zero_alpha}; }, "alpha");
-  NlesoSettings negative_weight;
+  ExpectParameterError([&] { Nleso{zero_alpha}; }, "alpha", "must be positive");
+  NlesoSettings negative_weight = PaperNleso();
   negative_weight.c = {0.5, -0.125, 0.0625};
   ExpectParameterError([&] { Nleso{negative_weight}; }, "c");
-  ExpectParameterError([] { Nleso(Parameters{{"K_beta", -1.0}}); }, "K_beta");
-  ExpectParameterError(
-      [] {
-        Nleso(Parameters{{"w0", 0.0}, {"beta", std::vector<double>{1, 2, 3}}});
-      },
-      "w0");
+  ExpectParameterError([] { StandardBlocks().Make("Nleso", ExampleWith("Nleso", "K_beta", -1.0)); },
+                       "K_beta", "must be non-negative");
+  Parameters explicit_gains = ExampleWith("Nleso", "w0", 0.0);
+  explicit_gains.Set("beta", std::vector<double>{1, 2, 3});
+  ExpectParameterError([&] { StandardBlocks().Make("Nleso", explicit_gains); }, "w0");
 }
 
-// beta = (1, 2, 4), alpha = (1, 0.5, 0.25) (the default), delta = 1/16, b0 = 2.
+// The shape of g (c, K_alpha, alpha) has no neutral value.
+TEST(Nleso, ShapeOfGIsRequired) {
+  NlesoSettings no_weights = PaperNleso();
+  no_weights.c = {};
+  ExpectParameterError([&] { Nleso{no_weights}; }, "c", "of Nleso is required");
+  NlesoSettings no_alpha = PaperNleso();
+  no_alpha.alpha = NAN;
+  ExpectParameterError([&] { Nleso{no_alpha}; }, "alpha", "of Nleso is required");
+}
+
+// beta = (1, 2, 4), alpha = (1, 0.5, 0.25) (Han's, when none is given), delta = 1/16, b0 = 2.
 TEST(HanEso, HandWorkedRates) {
   HanEsoSettings s;
   s.beta = {1, 2, 4};
@@ -211,13 +254,28 @@ TEST(HanEso, HandWorkedRates) {
   EXPECT_TRUE(VectorNear(Rate(eso, Vec({1, 2, 3}), -15, 0.5), Vec({-14, -4, -8}), 1e-12));
 }
 
+// w0 = 35, b0 = 1.75, delta = 0.01: a HanEso that builds.
+HanEsoSettings WorkingHanEso() {
+  HanEsoSettings s;
+  s.w0 = 35;
+  s.b0 = 1.75;
+  s.delta = 0.01;
+  return s;
+}
+
 TEST(HanEso, ParameterErrors) {
-  HanEsoSettings short_alpha;
+  HanEsoSettings short_alpha = WorkingHanEso();
   short_alpha.alpha = {1, 0.5};
-  ExpectParameterError([&] { HanEso{short_alpha}; }, "alpha");
-  HanEsoSettings negative_delta;
+  ExpectParameterError([&] { HanEso{short_alpha}; }, "alpha", "needs 3 values");
+  HanEsoSettings zero_alpha = WorkingHanEso();
+  zero_alpha.alpha = {1, 0, 0.25};
+  ExpectParameterError([&] { HanEso{zero_alpha}; }, "alpha", "must be positive");
+  HanEsoSettings negative_delta = WorkingHanEso();
   negative_delta.delta = -0.1;
-  ExpectParameterError([&] { HanEso{negative_delta}; }, "delta");
+  ExpectParameterError([&] { HanEso{negative_delta}; }, "delta", "must be non-negative");
+  HanEsoSettings no_delta = WorkingHanEso();
+  no_delta.delta = NAN;
+  ExpectParameterError([&] { HanEso{no_delta}; }, "delta", "of HanEso is required");
 }
 
 }  // namespace

@@ -1,9 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "blocks/indices/iae.h"
 #include "blocks/indices/ise.h"
 #include "blocks/indices/isu.h"
 #include "blocks/indices/itae.h"
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
@@ -16,7 +19,7 @@ using testing::Vec;
 // J' at time t for inputs (r, y), with every mode set as the engine would at that time.
 double ErrorRate(const PerformanceIndex& index, double t, double r, double y) {
   BlockHarness h(index);
-  h.SetTime(t).SetInput(0, r).SetInput(1, y).SetModesFromZeroCrossings();
+  h.SetTime(t).SetInput("r", r).SetInput("y", y).SetModesFromZeroCrossings();
   return h.Derivatives()[0];
 }
 
@@ -47,9 +50,9 @@ TEST(Ise, SquaredError) {
 TEST(Isu, SquaredControl) {
   const Isu isu;
   BlockHarness h(isu);
-  h.SetTime(1).SetInput(Isu::kControl, -3.0).SetModesFromZeroCrossings();
+  h.SetTime(1).SetInput("u", -3.0).SetModesFromZeroCrossings();
   EXPECT_DOUBLE_EQ(h.Derivatives()[0], 9);
-  h.SetInput(Isu::kControl, 3.0);
+  h.SetInput("u", 3.0);
   EXPECT_DOUBLE_EQ(h.Derivatives()[0], 9);
 }
 
@@ -58,8 +61,9 @@ TEST(PerformanceIndex, OutputIsTheStateStartingAtZero) {
   EXPECT_EQ(isu.continuous_initial_state()[0], 0);
   BlockHarness h(isu);
   h.SetContinuousState(Vec({4.5}));
-  EXPECT_EQ(h.OutputValue(PerformanceIndex::kValue), 4.5);
+  EXPECT_EQ(h.OutputValue("J"), 4.5);
   EXPECT_FALSE(isu.output_port(0).feedthrough.DependsOn(0));
+  EXPECT_EQ(isu.output_port(0).role, OutputRole::kPerformanceIndex);
 }
 
 // Window [1, 3]: the integrand is on from the step that starts at 1 to the step that ends at 3.
@@ -73,7 +77,7 @@ TEST(PerformanceIndex, WindowFollowsTheModes) {
   EXPECT_EQ(ErrorRate(iae, 4, 1, 0), 0);
   // A solver stage at t = 3 inside the step that ends there keeps that step's modes (-1 for g1).
   BlockHarness h(iae);
-  h.SetTime(3).SetInput(0, 1.0).SetInput(1, 0.0).SetMode(0, 1).SetMode(1, -1);
+  h.SetTime(3).SetInput("r", 1.0).SetInput("y", 0.0).SetMode(0, 1).SetMode(1, -1);
   EXPECT_EQ(h.Derivatives()[0], 1);
   EXPECT_TRUE(testing::VectorNear(h.ZeroCrossings(), Vec({2, 0}), 0));
 }
@@ -89,10 +93,12 @@ TEST(PerformanceIndex, WindowEdgesAreTimeEvents) {
 }
 
 TEST(PerformanceIndex, ParameterErrors) {
-  ExpectParameterError([] { Itae(IndexWindow{.t_start = 2, .t_stop = 1}); }, "t_stop");
+  ExpectParameterError([] { Itae(IndexWindow{.t_start = 2, .t_stop = 1}); }, "t_stop",
+                       "must be later than t_start = 2");
   ExpectParameterError([] { Isu(IndexWindow{.t_start = 1, .t_stop = 1}); }, "t_stop");
-  ExpectParameterError([] { Iae(IndexWindow{.t_start = -kNever}); }, "t_start");
-  ExpectParameterError([] { Ise(Parameters{{"t_stop", -1.0}}); }, "t_stop");
+  ExpectParameterError([] { Iae(IndexWindow{.t_start = -kNever}); }, "t_start", "must be finite");
+  ExpectParameterError([] { Ise(IndexWindow{.t_stop = NAN}); }, "t_stop", "not NaN");
+  ExpectParameterError([] { StandardBlocks().Make("Ise", {{"t_stop", -1.0}}); }, "t_stop");
 }
 
 }  // namespace

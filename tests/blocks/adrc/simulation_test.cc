@@ -11,20 +11,24 @@
 #include "blocks/adrc/leso.h"
 #include "blocks/adrc/nleso.h"
 #include "blocks/adrc/sond.h"
-#include "blocks/plants/pmdc_motor.h"
-#include "blocks/plants/pmdc_motor_brunovsky.h"
 #include "blocks/indices/iae.h"
 #include "blocks/indices/itae.h"
+#include "blocks/plants/pmdc_motor.h"
+#include "blocks/plants/pmdc_motor_brunovsky.h"
 #include "core/compiled_model.h"
 #include "core/simulator.h"
 #include "tests/blocks/adrc/simulation_test_blocks.h"
+#include "tests/blocks/adrc/test_motors.h"
 
 namespace blocksim {
 namespace {
 
+using testing::BrunovskySettings;
 using testing::ExactSecondOrderPlant;
 using testing::FunctionSource;
 using testing::MotorEnergyAudit;
+using testing::MotorSettings;
+using testing::PaperMotor;
 
 SimulatorConfig Rk4(double stop, double step = 1e-4) {
   SimulatorConfig config;
@@ -59,9 +63,15 @@ TEST(LesoSimulation, ConvergesToTheTrueStateAndDisturbance) {
     d.Add("u", std::make_unique<FunctionSource>([](double t) { return std::sin(3 * t); }));
     d.Add<ExactSecondOrderPlant>("plant", 2.0, 0.7, 0.2, -0.1);
     if (nonlinear) {
+      // The paper's shape of g (Section 6).
       NlesoSettings s;
       s.w0 = 20;
       s.b0 = 2;
+      s.c = {0.5, 0.125, 0.0625};
+      s.K_alpha = 0.99927;
+      s.alpha = 0.301361;
+      s.K_beta = 0.38;
+      s.beta_exponent = 0.305151;
       d.Add<Nleso>("eso", s);
     } else {
       d.Add<Leso>("eso", LesoSettings{.w0 = 20, .b0 = 2});
@@ -91,11 +101,11 @@ TEST(LesoSimulation, ConvergesToTheTrueStateAndDisturbance) {
 // s^2 + (R/L + b/J) s + (R b + Kt Kb)/(L J) = s^2 + 1.615 s + 6.51), so after 30 s the
 // transient is below 1e-10 relative.
 TEST(PmdcMotorSimulation, SteadyStateWithoutFriction) {
-  const PmdcConstants c;
+  const PmdcConstants c = PaperMotor();
   Diagram d("steady_state");
   d.Add("v", std::make_unique<FunctionSource>([](double) { return 12.0; }, "V"));
   d.Add("load", std::make_unique<FunctionSource>([](double) { return 0.0; }, "N*m"));
-  d.Add<PmdcMotor>("motor", PmdcMotorSettings{.Fc = 0});
+  d.Add<PmdcMotor>("motor", MotorSettings(c, 0));
   d.Connect("v.y", "motor.v");
   d.Connect("load.y", "motor.T_ext");
   const auto final = FinalValues(std::move(d), Rk4(30), {"motor.w", "motor.i", "motor.y"});
@@ -117,13 +127,13 @@ TEST(PmdcMotorSimulation, SteadyStateWithoutFriction) {
 //   |balance - (E(T) - E(0))| <= 2 (Fc / N) h^2 max|w'| (events + 1).
 // A friction term of the wrong sign would leave (2 Fc / N) int |w| dt, about 10 J here.
 TEST(PmdcMotorSimulation, EnergyBalanceHolds) {
-  const PmdcConstants c;
+  const PmdcConstants c = PaperMotor();
   const double Fc = 1, h = 1e-4;
   Diagram d("energy");
   d.Add("v", std::make_unique<FunctionSource>([](double t) { return 12 * std::sin(3 * t); }, "V"));
   d.Add("load",
         std::make_unique<FunctionSource>([](double t) { return 0.5 + 0.3 * std::sin(t); }, "N*m"));
-  d.Add<PmdcMotor>("motor", PmdcMotorSettings{.Fc = Fc});
+  d.Add<PmdcMotor>("motor", MotorSettings(c, Fc));
   d.Add<MotorEnergyAudit>("audit", c, Fc);
   d.Connect("v.y", "motor.v");
   d.Connect("load.y", "motor.T_ext");
@@ -156,7 +166,7 @@ TEST(PmdcMotorSimulation, EnergyBalanceHolds) {
 // d = -(R/Kt) T_L - (L/Kt) T_L', T_L = T_ext / N, is the same system as the physical form. Both
 // start at rest, consistently: w'(0) = (Kt i(0) - T_L(0) - b w(0)) / J = 0.
 TEST(PmdcMotorSimulation, BrunovskyFormAgreesForSmoothLoad) {
-  const PmdcConstants c;
+  const PmdcConstants c = PaperMotor();
   Diagram d("forms");
   d.Add("v", std::make_unique<FunctionSource>([](double t) { return 6 + 6 * std::sin(t); }, "V"));
   d.Add("load",
@@ -168,8 +178,8 @@ TEST(PmdcMotorSimulation, BrunovskyFormAgreesForSmoothLoad) {
                    return -(c.R / c.Kt) * load - (c.L / c.Kt) * load_rate;
                  },
                  "V"));
-  d.Add<PmdcMotor>("physical", PmdcMotorSettings{.Fc = 0});
-  d.Add<PmdcMotorBrunovsky>("brunovsky", PmdcMotorBrunovskySettings{});
+  d.Add<PmdcMotor>("physical", MotorSettings(c, 0));
+  d.Add<PmdcMotorBrunovsky>("brunovsky", BrunovskySettings(c));
   d.Connect("v.y", "physical.v");
   d.Connect("load.y", "physical.T_ext");
   d.Connect("v.y", "brunovsky.v");
@@ -220,7 +230,7 @@ TEST(TrackingDifferentiatorSimulation, FhanTdReachesAStepWithoutOvershoot) {
 TEST(TrackingDifferentiatorSimulation, SondTracksWithoutOffset) {
   Diagram d("sond");
   d.Add("r", std::make_unique<FunctionSource>([](double) { return 1.0; }));
-  d.Add<Sond>("td", SondSettings{});
+  d.Add<Sond>("td", SondSettings{.a = 0.97893, .b = 5.58718, .c = 8.38639, .sigma = 26.5});
   d.Connect("r.y", "td.r");
   const auto final = FinalValues(std::move(d), Rk4(3), {"td.z1", "td.z2"});
   EXPECT_NEAR(final[0], 1, 1e-12);

@@ -4,12 +4,14 @@
 
 #include "blocks/adrc/inlsef.h"
 #include "blocks/adrc/nlsef.h"
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
 namespace blocksim {
 namespace {
 
+using testing::ExampleWith;
 using testing::ExpectParameterError;
 using testing::Vec;
 
@@ -17,10 +19,8 @@ using testing::Vec;
 // estimate 100 must not matter.
 double Control(const StateErrorFeedback& sef, double z1, double z2, double xhat1, double xhat2) {
   BlockHarness h(sef);
-  h.SetInput(StateErrorFeedback::kTracked, z1)
-      .SetInput(StateErrorFeedback::kDerivative, z2)
-      .SetInput(StateErrorFeedback::kEstimate, Vec({xhat1, xhat2, 100}));
-  return h.OutputValue(StateErrorFeedback::kControl);
+  h.SetInput("z1", z1).SetInput("z2", z2).SetInput("xhat", Vec({xhat1, xhat2, 100}));
+  return h.OutputValue("u0");
 }
 
 // k11 = 2, k12 = 4, mu1 = ln 3, alpha1 = 0.5; k21 = 1, k22 = 2, mu2 = 0, alpha2 = 1.
@@ -54,26 +54,54 @@ TEST(Inlsef, GainFallsWithTheError) {
   EXPECT_NEAR(Control(sef, 4, 0, 0, 0), 2 * (2 + 4 / (1 + std::pow(3.0, 16))), 1e-14);
 }
 
+// The paper's set for EADRC-NLESO (Section 6).
+InlsefSettings PaperSettings() {
+  return {.k11 = 1.95599,
+          .k12 = 1.22208,
+          .k21 = 0.50231,
+          .k22 = 3.2652,
+          .mu1 = 4.92537,
+          .mu2 = 3.74434,
+          .alpha1 = 0.693947,
+          .alpha2 = 0.770208};
+}
+
 // mu e^2 = 4.9e6 overflows exp to inf; the gain must become k11, not NaN.
 TEST(Inlsef, HugeErrorGivesTheLargeErrorGain) {
-  const Inlsef sef(InlsefSettings{});
-  const InlsefSettings d;
-  EXPECT_NEAR(Control(sef, 1000, 0, 0, 0), d.k11 * std::pow(1000.0, d.alpha1), 1e-9);
+  const InlsefSettings s = PaperSettings();
+  const Inlsef sef(s);
+  EXPECT_NEAR(Control(sef, 1000, 0, 0, 0), s.k11 * std::pow(1000.0, s.alpha1), 1e-9);
 }
 
 TEST(Inlsef, DirectFeedthroughOfEveryInput) {
-  const Inlsef sef(InlsefSettings{});
+  const Inlsef sef(PaperSettings());
   for (int input = 0; input < 3; ++input) {
     EXPECT_TRUE(sef.output_port(0).feedthrough.DependsOn(input));
   }
-  EXPECT_EQ(sef.input_port(StateErrorFeedback::kEstimate).width, 3);
+  EXPECT_EQ(sef.input_port(sef.FindInput("xhat")).width, 3);
 }
 
 TEST(Inlsef, ParameterErrors) {
-  ExpectParameterError([] { Inlsef(InlsefSettings{.k11 = -1}); }, "k11");
-  ExpectParameterError([] { Inlsef(InlsefSettings{.mu2 = -0.1}); }, "mu2");
-  ExpectParameterError([] { Inlsef(InlsefSettings{.alpha1 = 0}); }, "alpha1");
-  ExpectParameterError([] { Inlsef(Parameters{{"alpha2", -1.0}}); }, "alpha2");
+  InlsefSettings s = HandSettings();
+  s.k11 = -1;
+  ExpectParameterError([&] { Inlsef{s}; }, "k11", "must be non-negative");
+  s = HandSettings();
+  s.mu2 = -0.1;
+  ExpectParameterError([&] { Inlsef{s}; }, "mu2", "must be non-negative");
+  s = HandSettings();
+  s.alpha1 = 0;
+  ExpectParameterError([&] { Inlsef{s}; }, "alpha1", "must be positive");
+  ExpectParameterError(
+      [] { StandardBlocks().Make("Inlsef", ExampleWith("Inlsef", "alpha2", -1.0)); }, "alpha2",
+      "must be positive");
+}
+
+// The paper tunes the gains per observer: none has a neutral value.
+TEST(Inlsef, GainsAreRequired) {
+  ExpectParameterError([] { Inlsef(InlsefSettings{}); }, "k11", "of Inlsef is required");
+  InlsefSettings s = HandSettings();
+  s.alpha2 = NAN;
+  ExpectParameterError([&] { Inlsef{s}; }, "alpha2", "of Inlsef is required");
 }
 
 // beta1 = 2, beta2 = 3, alpha1 = 0.5, alpha2 = 2, delta = 0.25.
@@ -84,8 +112,20 @@ TEST(Nlsef, HandWorkedControl) {
   EXPECT_NEAR(Control(sef, 4, 0.1, 0, 0), 4.075, 1e-14);
   // e1 = 0, e2 = -0.5 outside delta: fal = -0.25, u0 = -0.75.
   EXPECT_NEAR(Control(sef, 0, 0, 0, 0.5), -0.75, 1e-14);
-  ExpectParameterError([] { Nlsef(NlsefSettings{.delta = -1}); }, "delta");
-  ExpectParameterError([] { Nlsef(NlsefSettings{.beta2 = -1}); }, "beta2");
+}
+
+TEST(Nlsef, ParameterErrors) {
+  const NlsefSettings valid{.beta1 = 2, .beta2 = 3, .alpha1 = 0.5, .alpha2 = 2, .delta = 0.25};
+  NlsefSettings s = valid;
+  s.delta = -1;
+  ExpectParameterError([&] { Nlsef{s}; }, "delta", "must be non-negative");
+  s = valid;
+  s.beta2 = -1;
+  ExpectParameterError([&] { Nlsef{s}; }, "beta2", "must be non-negative");
+  s = valid;
+  s.delta = NAN;
+  ExpectParameterError([&] { Nlsef{s}; }, "delta", "of Nlsef is required");
+  ExpectParameterError([] { Nlsef(NlsefSettings{}); }, "beta1", "of Nlsef is required");
 }
 
 }  // namespace

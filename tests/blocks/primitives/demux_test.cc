@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
@@ -13,7 +16,7 @@ using testing::ExpectVectorNear;
 using testing::Vec;
 
 TEST(Demux, SplitsIntoConsecutivePieces) {
-  const Demux demux({2, 1});
+  const Demux demux(DemuxSettings{.widths = {2, 1}});
   EXPECT_EQ(demux.input_port(0).width, 3);
   ASSERT_EQ(demux.num_outputs(), 2);
   EXPECT_EQ(demux.output_port(1).name, "y2");
@@ -25,20 +28,25 @@ TEST(Demux, SplitsIntoConsecutivePieces) {
 }
 
 TEST(Demux, FromParameters) {
-  const Demux demux(Parameters{{"widths", std::vector<double>{1, 1, 1}}});
-  BlockHarness h(demux);
+  const auto demux = StandardBlocks().Make("Demux", {{"widths", std::vector<double>{1, 1, 1}}});
+  BlockHarness h(*demux);
   h.SetInput(0, Vec({4, 5, 6}));
   EXPECT_EQ(h.OutputValue(2), 6);
 }
 
 TEST(Demux, RejectsBadWidths) {
-  ExpectParameterError([] { Demux(std::vector<int>{}); }, "widths", "at least one width");
-  ExpectParameterError([] { Demux({2, -1}); }, "widths", "widths of at least 1");
+  ExpectParameterError([] { Demux(DemuxSettings{.widths = {}}); }, "widths", "at least one width");
   ExpectParameterError(
       [] {
-        Demux(Parameters{{"widths", std::vector<double>{0.5, 1}}});
+        Demux(DemuxSettings{.widths = {2, -1}});
       },
-      "widths", "whole numbers");
+      "widths", "widths of at least 1");
+  ExpectParameterError([] { Demux(DemuxSettings{.widths = {0.5, 1}}); }, "widths", "whole numbers");
+  ExpectParameterError(
+      [] {
+        Demux(DemuxSettings{.widths = {1, NAN}});
+      },
+      "widths", "must be finite in every element");
 }
 
 }  // namespace

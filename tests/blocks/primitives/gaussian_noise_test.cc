@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
@@ -52,7 +54,8 @@ double Correlation(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 TEST(GaussianNoise, IsASampledBlockHoldingValueAndCount) {
-  const GaussianNoise noise(0.5, 4, 0.01, 7, 0.002);
+  const GaussianNoise noise(GaussianNoiseSettings{
+      .mean = 0.5, .variance = 4, .seed = 7, .period = 0.01, .offset = 0.002});
   EXPECT_EQ(noise.num_inputs(), 0);
   EXPECT_FALSE(noise.output_port(0).feedthrough.all());
   EXPECT_EQ(noise.sample_time().period, 0.01);
@@ -64,7 +67,8 @@ TEST(GaussianNoise, IsASampledBlockHoldingValueAndCount) {
 }
 
 TEST(GaussianNoise, EachDrawIsAFunctionOfSeedAndIndexOnly) {
-  const GaussianNoise noise(0.5, 4, 0.01, 7);
+  const GaussianNoise noise(
+      GaussianNoiseSettings{.mean = 0.5, .variance = 4, .seed = 7, .period = 0.01});
   const std::vector<double> sequence = Draws(noise, 6);
   // Updating from the state after five hits, whatever value it holds, gives the sixth draw, and
   // asking twice gives the same answer: the block keeps no generator state of its own.
@@ -80,9 +84,9 @@ TEST(GaussianNoise, EachDrawIsAFunctionOfSeedAndIndexOnly) {
 }
 
 TEST(GaussianNoise, SameSeedSameSequenceOtherSeedOtherSequence) {
-  const std::vector<double> a = Draws(GaussianNoise(0, 1, 0.1, 42), 200);
-  const std::vector<double> b = Draws(GaussianNoise(0, 1, 0.1, 42), 200);
-  const std::vector<double> c = Draws(GaussianNoise(0, 1, 0.1, 43), 200);
+  const std::vector<double> a = Draws(GaussianNoise(GaussianNoiseSettings{.seed = 42}), 200);
+  const std::vector<double> b = Draws(GaussianNoise(GaussianNoiseSettings{.seed = 42}), 200);
+  const std::vector<double> c = Draws(GaussianNoise(GaussianNoiseSettings{.seed = 43}), 200);
   EXPECT_EQ(a, b);
   int equal = 0;
   for (size_t i = 0; i < a.size(); ++i) equal += a[i] == c[i];
@@ -103,7 +107,10 @@ TEST(GaussianNoise, SameSeedSameSequenceOtherSeedOtherSequence) {
 TEST(GaussianNoise, MomentsAndIndependenceOfTwentyThousandDraws) {
   constexpr int kN = 20000;
   const double sigma = 2;
-  const std::vector<double> x = Draws(GaussianNoise(0.5, sigma * sigma, 0.001, 1), kN);
+  const std::vector<double> x =
+      Draws(GaussianNoise(GaussianNoiseSettings{
+                .mean = 0.5, .variance = sigma * sigma, .seed = 1, .period = 0.001}),
+            kN);
   EXPECT_NEAR(Mean(x), 0.5, 5 * sigma / std::sqrt(kN));
   EXPECT_NEAR(SampleVariance(x), sigma * sigma, 5.5 * sigma * sigma * std::sqrt(2.0 / (kN - 1)));
 
@@ -111,26 +118,46 @@ TEST(GaussianNoise, MomentsAndIndependenceOfTwentyThousandDraws) {
   const std::vector<double> head(x.begin(), x.end() - 1);
   const std::vector<double> tail(x.begin() + 1, x.end());
   EXPECT_NEAR(Correlation(head, tail), 0, 5.5 / std::sqrt(kN - 1));
-  const std::vector<double> y = Draws(GaussianNoise(0.5, sigma * sigma, 0.001, 2), kN);
+  const std::vector<double> y =
+      Draws(GaussianNoise(GaussianNoiseSettings{
+                .mean = 0.5, .variance = sigma * sigma, .seed = 2, .period = 0.001}),
+            kN);
   EXPECT_NEAR(Correlation(x, y), 0, 5.5 / std::sqrt(kN));
 }
 
 TEST(GaussianNoise, ZeroVarianceGivesTheMean) {
-  for (double value : Draws(GaussianNoise(-3, 0, 0.1, 5), 10)) EXPECT_EQ(value, -3);
+  for (double value :
+       Draws(GaussianNoise(GaussianNoiseSettings{.mean = -3, .variance = 0, .seed = 5}), 10))
+    EXPECT_EQ(value, -3);
 }
 
 TEST(GaussianNoise, FromParameters) {
-  const GaussianNoise noise(Parameters{
-      {"mean", 1.0}, {"variance", 0.25}, {"seed", 9.0}, {"period", 0.5}, {"offset", 0.0}});
-  EXPECT_EQ(noise.sample_time().period, 0.5);
-  EXPECT_DOUBLE_EQ(Draws(noise, 1)[0], 1 + 0.5 * GaussianNoise::StandardNormal(9, 0));
+  const auto noise = StandardBlocks().Make(
+      "GaussianNoise",
+      {{"mean", 1.0}, {"variance", 0.25}, {"seed", 9.0}, {"period", 0.5}, {"offset", 0.0}});
+  EXPECT_EQ(noise->sample_time().period, 0.5);
+  EXPECT_DOUBLE_EQ(Draws(dynamic_cast<const GaussianNoise&>(*noise), 1)[0],
+                   1 + 0.5 * GaussianNoise::StandardNormal(9, 0));
+}
+
+TEST(GaussianNoise, SeedIsExactOverItsWholeRange) {
+  // 2^64 - 1 is no double (as one it would round to 2^64, as would its neighbour 2^64 - 2):
+  // the block draws from the 64-bit word itself.
+  constexpr std::uint64_t kSeed = 0xffffffffffffffffULL;
+  const auto noise = StandardBlocks().Make("GaussianNoise", {{"seed", kSeed}});
+  EXPECT_EQ(Draws(dynamic_cast<const GaussianNoise&>(*noise), 1)[0],
+            GaussianNoise::StandardNormal(kSeed, 0));
+  EXPECT_NE(GaussianNoise::StandardNormal(kSeed, 0), GaussianNoise::StandardNormal(kSeed - 1, 0));
 }
 
 TEST(GaussianNoise, RejectsBadParameters) {
-  ExpectParameterError([] { GaussianNoise(0, -1, 0.1); }, "variance", "must be non-negative");
-  ExpectParameterError([] { GaussianNoise(0, 1, 0); }, "period", "must be positive");
-  ExpectParameterError([] { GaussianNoise(0, 1, INFINITY); }, "period", "finite");
-  ExpectParameterError([] { GaussianNoise(0, 1, 0.1, 0, -0.1); }, "offset", "must be non-negative");
+  using S = GaussianNoiseSettings;
+  ExpectParameterError([] { GaussianNoise(S{.variance = -1}); }, "variance",
+                       "must be non-negative");
+  ExpectParameterError([] { GaussianNoise(S{.period = 0}); }, "period", "must be positive");
+  ExpectParameterError([] { GaussianNoise(S{.period = INFINITY}); }, "period", "finite");
+  ExpectParameterError([] { GaussianNoise(S{.offset = -0.1}); }, "offset", "must be non-negative");
+  ExpectParameterError([] { GaussianNoise(S{.mean = NAN}); }, "mean", "must be finite, got nan");
 }
 
 }  // namespace

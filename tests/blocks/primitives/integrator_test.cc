@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
@@ -13,7 +16,7 @@ using testing::ExpectVectorNear;
 using testing::Vec;
 
 TEST(Integrator, DerivativeIsTheInputOutputIsTheState) {
-  const Integrator integrator(Vec({1, -2}));
+  const Integrator integrator(IntegratorSettings{.x0 = {1, -2}, .width = 2});
   EXPECT_FALSE(integrator.output_port(0).feedthrough.DependsOn(0));
   ExpectVectorNear(integrator.continuous_initial_state(), Vec({1, -2}));
   BlockHarness h(integrator);
@@ -23,26 +26,30 @@ TEST(Integrator, DerivativeIsTheInputOutputIsTheState) {
 }
 
 TEST(Integrator, ScalarInitialValueFillsTheWidth) {
-  const Integrator integrator(2.5, 3);
+  const Integrator integrator(IntegratorSettings{.x0 = {2.5}, .width = 3});
   EXPECT_EQ(integrator.input_port(0).width, 3);
   ExpectVectorNear(integrator.continuous_initial_state(), Vec({2.5, 2.5, 2.5}));
 }
 
 TEST(Integrator, FromParameters) {
-  const Integrator broadcast(Parameters{{"x0", 1.0}, {"width", 2.0}});
-  ExpectVectorNear(broadcast.continuous_initial_state(), Vec({1, 1}));
-  const Integrator each(Parameters{{"x0", std::vector<double>{1, 2, 3}}, {"width", 3.0}});
-  ExpectVectorNear(each.continuous_initial_state(), Vec({1, 2, 3}));
+  const auto broadcast = StandardBlocks().Make("Integrator", {{"x0", 1.0}, {"width", 2.0}});
+  ExpectVectorNear(broadcast->continuous_initial_state(), Vec({1, 1}));
+  const auto each =
+      StandardBlocks().Make("Integrator", {{"x0", std::vector<double>{1, 2, 3}}, {"width", 3.0}});
+  ExpectVectorNear(each->continuous_initial_state(), Vec({1, 2, 3}));
 }
 
 TEST(Integrator, RejectsBadInitialValuesAndWidths) {
+  using S = IntegratorSettings;
   ExpectParameterError(
       [] {
-        Integrator(Parameters{{"x0", std::vector<double>{1, 2}}, {"width", 3.0}});
+        Integrator(S{.x0 = {1, 2}, .width = 3});
       },
       "x0", "must have 1 element or 3");
-  ExpectParameterError([] { Integrator{Eigen::VectorXd()}; }, "x0", "at least one element");
-  ExpectParameterError([] { Integrator(0.0, 0); }, "width", "must be at least 1");
+  ExpectParameterError([] { Integrator(S{.x0 = {}}); }, "x0", "must have 1 element");
+  ExpectParameterError([] { Integrator(S{.width = 0}); }, "width", "must be at least 1");
+  ExpectParameterError([] { Integrator(S{.x0 = {NAN}}); }, "x0",
+                       "must be finite in every element, got [nan]");
 }
 
 }  // namespace

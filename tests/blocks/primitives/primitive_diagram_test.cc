@@ -56,8 +56,8 @@ TEST_P(PrimitiveDiagram, StepThroughIntegratorIsARampFromTheSwitch) {
   // x' = 2 for t >= 0.35, 0 before: x = 2 (t - 0.35) after the switch, exact for both solvers
   // when no step straddles it. x(1) = 2 * 0.65 = 1.3.
   Diagram d("ramp");
-  d.Add<Step>("step", 0.35, 0.0, 2.0);
-  d.Add<Integrator>("x", 0.0);
+  d.Add<Step>("step", StepSettings{.time = 0.35, .before = 0, .after = 2});
+  d.Add<Integrator>("x", IntegratorSettings{});
   d.Connect("step.y", "x.u");
   const auto result = RunDiagram(std::move(d), Settings(1, 0.03), {{"x.y", -1, "x"}});
   EXPECT_EQ(ValueAt(result.log, "x", 0.35), 0);  // a major step landed on the switch
@@ -72,8 +72,8 @@ TEST_P(PrimitiveDiagram, IntegralOfARampIsAParabolaFromItsStart) {
   // Ramp from 1 with slope 4 after t = 0.25: its integral at t = 1 is
   // 1 * 1 + 4 * 0.75^2 / 2 = 2.125; both solvers integrate the pieces exactly.
   Diagram d("parabola");
-  d.Add<Ramp>("ramp", 0.25, 4.0, 1.0);
-  d.Add<Integrator>("x", 0.0);
+  d.Add<Ramp>("ramp", RampSettings{.start = 0.25, .slope = 4, .initial = 1});
+  d.Add<Integrator>("x", IntegratorSettings{});
   d.Connect("ramp.y", "x.u");
   const auto result = RunDiagram(std::move(d), Settings(1, 0.03), {{"x.y", -1, "x"}});
   EXPECT_NEAR(ValueAt(result.log, "x", 0.25), 0.25, 1e-12);
@@ -83,8 +83,8 @@ TEST_P(PrimitiveDiagram, IntegralOfARampIsAParabolaFromItsStart) {
 TEST_P(PrimitiveDiagram, FirstOrderLagStepResponse) {
   // 1 / (s + 1) driven by a unit step at t = 0.5: y = 1 - exp(-(t - 0.5)) from the step on.
   Diagram d("lag");
-  d.Add<Step>("step", 0.5, 0.0, 1.0);
-  d.Add<TransferFunction>("g", std::vector<double>{1}, std::vector<double>{1, 1});
+  d.Add<Step>("step", StepSettings{.time = 0.5, .before = 0, .after = 1});
+  d.Add<TransferFunction>("g", TransferFunctionSettings{.numerator = {1}, .denominator = {1, 1}});
   d.Connect("step.y", "g.u");
   const auto result = RunDiagram(std::move(d), Settings(5, 1e-3), {{"g.y", -1, "y"}});
   ASSERT_GT(result.log.rows(), 10u);
@@ -99,8 +99,9 @@ TEST_P(PrimitiveDiagram, SecondOrderStepResponse) {
   // 1 / ((s + 1)(s + 2)) = 1 / (s^2 + 3 s + 2) with a unit step at 0: by partial fractions of
   // 1 / (s (s + 1) (s + 2)), y = 1/2 - exp(-t) + exp(-2 t) / 2.
   Diagram d("second_order");
-  d.Add<Constant>("one", 1.0);
-  d.Add<TransferFunction>("g", std::vector<double>{1}, std::vector<double>{1, 3, 2});
+  d.Add<Constant>("one", ConstantSettings{.value = {1}});
+  d.Add<TransferFunction>("g",
+                          TransferFunctionSettings{.numerator = {1}, .denominator = {1, 3, 2}});
   d.Connect("one.y", "g.u");
   const auto result = RunDiagram(std::move(d), Settings(4, 1e-3), {{"g.y", -1, "y"}});
   for (size_t row = 0; row < result.log.rows(); ++row) {
@@ -115,7 +116,7 @@ TEST_P(PrimitiveDiagram, ZeroOrderHoldSamplesExactlyAtItsHits) {
   // between it stays at the last hit's time.
   Diagram d("hold");
   d.Add<Clock>("clock");
-  d.Add<ZeroOrderHold>("zoh", 0.1);
+  d.Add<ZeroOrderHold>("zoh", ZeroOrderHoldSettings{.period = 0.1});
   d.Connect("clock.y", "zoh.u");
   const auto result = RunDiagram(std::move(d), Settings(1, 0.03), {{"zoh.y", -1, "held"}});
   for (int k = 0; k <= 10; ++k) {
@@ -132,8 +133,9 @@ TEST_P(PrimitiveDiagram, NoiseIsHeldBetweenHitsAndIndependentOfTheSolver) {
   // Whatever steps the solver takes, the value logged at t is draw k = floor(t / 0.01) of seed 3:
   // 0.5 + 2 z_k. The integrator gives the solvers a state to step.
   Diagram d("noise");
-  d.Add<GaussianNoise>("noise", 0.5, 4.0, 0.01, 3);
-  d.Add<Integrator>("x", 0.0);
+  d.Add<GaussianNoise>(
+      "noise", GaussianNoiseSettings{.mean = 0.5, .variance = 4, .seed = 3, .period = 0.01});
+  d.Add<Integrator>("x", IntegratorSettings{});
   d.Connect("noise.y", "x.u");
   const auto result = RunDiagram(std::move(d), Settings(0.5, 0.003), {{"noise.y", -1, "n"}});
   ASSERT_GT(result.log.rows(), 50u);
@@ -151,9 +153,9 @@ TEST_P(PrimitiveDiagram, SaturatedSineIntegratesAcrossLocatedEdges) {
   // = 4 - 2 sqrt(3) + 2 pi / 3.
   constexpr double kPi = std::numbers::pi;
   Diagram d("clipped");
-  d.Add<Sine>("sine", 2.0, 1.0);
-  d.Add<Saturation>("limit", -1.0, 1.0);
-  d.Add<Integrator>("x", 0.0);
+  d.Add<Sine>("sine", SineSettings{.amplitude = 2, .frequency = 1});
+  d.Add<Saturation>("limit", SaturationSettings{.lower = -1, .upper = 1});
+  d.Add<Integrator>("x", IntegratorSettings{});
   d.Connect("sine.y", "limit.u");
   d.Connect("limit.y", "x.u");
   const auto result = RunDiagram(std::move(d), Settings(kPi, 1e-3), {{"x.y", -1, "x"}});
@@ -164,11 +166,11 @@ TEST_P(PrimitiveDiagram, SaturatedSineIntegratesAcrossLocatedEdges) {
 TEST_P(PrimitiveDiagram, VectorSignalsThroughMuxGainAndDemux) {
   // [1, 2] and t stacked, doubled and split again: y1 = 2, y2 = [4, 2 t].
   Diagram d("vectors");
-  d.Add<Constant>("c", Eigen::Vector2d(1, 2));
+  d.Add<Constant>("c", ConstantSettings{.value = {1, 2}});
   d.Add<Clock>("clock");
-  d.Add<Mux>("mux", std::vector<int>{2, 1});
-  d.Add<Gain>("gain", 2.0, 3);
-  d.Add<Demux>("demux", std::vector<int>{1, 2});
+  d.Add<Mux>("mux", MuxSettings{.widths = {2, 1}});
+  d.Add<Gain>("gain", GainSettings{.k = 2, .width = 3});
+  d.Add<Demux>("demux", DemuxSettings{.widths = {1, 2}});
   d.Connect("c.y", "mux.u1");
   d.Connect("clock.y", "mux.u2");
   d.Connect("mux.y", "gain.u");

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
@@ -15,7 +16,7 @@ using testing::ExpectVectorNear;
 using testing::Vec;
 
 TEST(Product, MultipliesAndDividesElementByElement) {
-  const Product product("*/*", 2);
+  const Product product(ProductSettings{.ops = "*/*", .width = 2});
   ASSERT_EQ(product.num_inputs(), 3);
   BlockHarness h(product);
   h.SetInput(0, Vec({6, 2})).SetInput(1, Vec({3, 4})).SetInput(2, Vec({0.5, 10}));
@@ -24,24 +25,26 @@ TEST(Product, MultipliesAndDividesElementByElement) {
 }
 
 TEST(Product, DefaultsToTwoFactors) {
-  const Product product;
+  const Product product(ProductSettings{});
   EXPECT_EQ(BlockHarness(product).SetInput(0, -1.5).SetInput(1, 4.0).OutputValue(0), -6);
 }
 
 TEST(Product, DivisionByZeroIsInfiniteForTheSimulatorToReport) {
-  const Product product("*/");
+  const Product product(ProductSettings{.ops = "*/"});
   EXPECT_TRUE(std::isinf(BlockHarness(product).SetInput(0, 1.0).SetInput(1, 0.0).OutputValue(0)));
 }
 
 TEST(Product, FromParameters) {
-  const Product product(Parameters{{"ops", std::string("/")}, {"width", 1.0}});
-  EXPECT_EQ(BlockHarness(product).SetInput(0, 4.0).OutputValue(0), 0.25);  // 1 / 4
+  const auto product =
+      StandardBlocks().Make("Product", {{"ops", std::string("/")}, {"width", 1.0}});
+  EXPECT_EQ(BlockHarness(*product).SetInput(0, 4.0).OutputValue(0), 0.25);  // 1 / 4
 }
 
 TEST(Product, RejectsBadOperatorsAndWidths) {
-  ExpectParameterError([] { Product(""); }, "ops", "per input");
-  ExpectParameterError([] { Product("*+"); }, "ops", "may hold only '*' or '/'");
-  ExpectParameterError([] { Product("**", 0); }, "width", "must be at least 1");
+  ExpectParameterError([] { Product(ProductSettings{.ops = ""}); }, "ops", "per input");
+  ExpectParameterError([] { Product(ProductSettings{.ops = "*+"}); }, "ops",
+                       "may hold only '*' or '/'");
+  ExpectParameterError([] { Product(ProductSettings{.width = 0}); }, "width", "must be at least 1");
 }
 
 }  // namespace

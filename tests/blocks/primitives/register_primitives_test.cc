@@ -1,5 +1,5 @@
 // The registered primitives as the loader and the CLI see them: every type present under its
-// category, documented, and buildable from its defaults.
+// category, documented, and buildable from its defaults and example values.
 
 #include <gtest/gtest.h>
 
@@ -13,12 +13,12 @@
 namespace blocksim {
 namespace {
 
-const std::map<std::string, std::vector<std::string>> kTypesByCategory = {
-    {"sources", {"Constant", "Step", "Clock", "Ramp", "Sine", "GaussianNoise"}},
-    {"math",
+const std::map<BlockCategory, std::vector<std::string>> kTypesByCategory = {
+    {BlockCategory::kSources, {"Constant", "Step", "Clock", "Ramp", "Sine", "GaussianNoise"}},
+    {BlockCategory::kMath,
      {"Gain", "Sum", "Product", "Integrator", "StateSpace", "TransferFunction", "Mux", "Demux"}},
-    {"nonlinear", {"Saturation", "Sign"}},
-    {"discrete", {"ZeroOrderHold"}}};
+    {BlockCategory::kNonlinear, {"Saturation", "Sign"}},
+    {BlockCategory::kDiscrete, {"ZeroOrderHold"}}};
 
 BlockRegistry Primitives() {
   BlockRegistry registry;
@@ -33,7 +33,7 @@ TEST(PrimitiveRegistry, EveryPrimitiveUnderItsCategory) {
     for (const std::string& name : names) {
       const BlockType* type = registry.Find(name);
       ASSERT_NE(type, nullptr) << name;
-      EXPECT_EQ(type->category, category) << name;
+      EXPECT_EQ(ToString(type->category), ToString(category)) << name;
       ++count;
     }
   }
@@ -53,13 +53,15 @@ TEST(PrimitiveRegistry, EveryTypeAndParameterIsDocumented) {
   }
 }
 
-TEST(PrimitiveRegistry, EveryTypeBuildsFromItsDefaults) {
+TEST(PrimitiveRegistry, EveryTypeBuildsFromItsDefaultsAndExample) {
   const BlockRegistry registry = Primitives();
-  // StateSpace's matrices have no sensible default; 1 / (s + 1) stands in.
-  const Parameters state_space = {{"A", -1.0}, {"B", 1.0}, {"C", 1.0}};
   for (const BlockType* type : registry.All()) {
-    const auto block =
-        registry.Make(type->name, type->name == "StateSpace" ? state_space : Parameters{});
+    // The example gives every parameter without a default (StateSpace's matrices).
+    for (const ParameterSpec& spec : type->parameters) {
+      EXPECT_TRUE(spec.default_value || type->example.Has(spec.name))
+          << type->name << "." << spec.name;
+    }
+    const auto block = registry.Make(type->name, type->example);
     EXPECT_EQ(block->type(), type->name);
   }
 }

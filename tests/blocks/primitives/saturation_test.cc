@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
@@ -14,14 +15,17 @@ using testing::ExpectParameterError;
 using testing::ExpectVectorNear;
 using testing::Vec;
 
-// The +-12 V limiter, evaluated as at the start of a major step (modes = signs of g).
+// The +-12 V limiter.
+const SaturationSettings kLimit = {.lower = -12, .upper = 12};
+
+// The limiter evaluated as at the start of a major step (modes = signs of g).
 double Limit(double u) {
-  const Saturation limiter(-12, 12);
+  const Saturation limiter(kLimit);
   return BlockHarness(limiter).SetInput(0, u).SetModesFromZeroCrossings().OutputValue(0);
 }
 
 TEST(Saturation, ZeroCrossingsAreTheDistancesToBothEdges) {
-  const Saturation limiter(-12, 12);
+  const Saturation limiter(kLimit);
   ASSERT_EQ(limiter.num_zero_crossings(), 2);
   // u = 5: g0 = 5 - 12 = -7, g1 = 5 + 12 = 17.
   ExpectVectorNear(BlockHarness(limiter).SetInput(0, 5.0).ZeroCrossings(), Vec({-7, 17}));
@@ -38,7 +42,7 @@ TEST(Saturation, ClipsAboveAndBelowAndPassesBetween) {
 }
 
 TEST(Saturation, BranchFollowsTheHeldModes) {
-  const Saturation limiter(-12, 12);
+  const Saturation limiter(kLimit);
   // Saturated at the start of the step, still saturated at a trial point that dipped below 12.
   EXPECT_EQ(BlockHarness(limiter).SetInput(0, 11.9).SetMode(0, 1).SetMode(1, 1).OutputValue(0), 12);
   // Linear at the start of the step: the trial point 12.5 passes until the crossing is located.
@@ -50,9 +54,10 @@ TEST(Saturation, BranchFollowsTheHeldModes) {
 }
 
 TEST(Saturation, VectorInputHasTwoCrossingsPerElement) {
-  const Saturation limiter(Parameters{{"lower", 0.0}, {"upper", 1.0}, {"width", 2.0}});
-  ASSERT_EQ(limiter.num_zero_crossings(), 4);
-  BlockHarness h(limiter);
+  const auto limiter =
+      StandardBlocks().Make("Saturation", {{"lower", 0.0}, {"upper", 1.0}, {"width", 2.0}});
+  ASSERT_EQ(limiter->num_zero_crossings(), 4);
+  BlockHarness h(*limiter);
   h.SetInput(0, Vec({1.5, 0.25}));
   // [1.5 - 1, 1.5 - 0, 0.25 - 1, 0.25 - 0]
   ExpectVectorNear(h.ZeroCrossings(), Vec({0.5, 1.5, -0.75, 0.25}));
@@ -60,17 +65,29 @@ TEST(Saturation, VectorInputHasTwoCrossingsPerElement) {
 }
 
 TEST(Saturation, OneSidedWithAnInfiniteLimit) {
-  const Saturation floor(0, INFINITY);
+  const Saturation floor(SaturationSettings{.lower = 0, .upper = INFINITY});
   BlockHarness h(floor);
   EXPECT_EQ(h.SetInput(0, 1e6).SetModesFromZeroCrossings().OutputValue(0), 1e6);
   EXPECT_EQ(h.SetInput(0, -2.0).SetModesFromZeroCrossings().OutputValue(0), 0);
 }
 
 TEST(Saturation, RejectsLimitsInTheWrongOrderAndBadWidths) {
-  ExpectParameterError([] { Saturation(1, -1); }, "lower", "must be below upper");
-  ExpectParameterError([] { Saturation(2, 2); }, "lower", "must be below upper");
-  ExpectParameterError([] { Saturation(NAN, 1); }, "lower", "must be below upper");
-  ExpectParameterError([] { Saturation(-1, 1, 0); }, "width", "must be at least 1");
+  using S = SaturationSettings;
+  ExpectParameterError([] { Saturation(S{.lower = 1, .upper = -1}); }, "lower",
+                       "must be below upper");
+  ExpectParameterError([] { Saturation(S{.lower = 2, .upper = 2}); }, "lower",
+                       "must be below upper");
+  ExpectParameterError([] { Saturation(S{.lower = INFINITY, .upper = INFINITY}); }, "lower",
+                       "must be below upper, got lower = inf and upper = inf");
+  ExpectParameterError([] { Saturation(S{.width = 0}); }, "width", "must be at least 1");
+}
+
+TEST(Saturation, RejectsANanLimit) {
+  using S = SaturationSettings;
+  ExpectParameterError([] { Saturation(S{.lower = NAN}); }, "lower",
+                       "must be a number (not NaN), got nan");
+  ExpectParameterError([] { Saturation(S{.upper = NAN}); }, "upper",
+                       "must be a number (not NaN), got nan");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
@@ -13,7 +14,7 @@ using testing::ExpectVectorNear;
 using testing::Vec;
 
 TEST(Sum, OneInputPerSignNamedInOrder) {
-  const Sum sum("+-+", 2);
+  const Sum sum(SumSettings{.signs = "+-+", .width = 2});
   ASSERT_EQ(sum.num_inputs(), 3);
   EXPECT_EQ(sum.input_port(0).name, "u1");
   EXPECT_EQ(sum.input_port(2).name, "u3");
@@ -25,14 +26,15 @@ TEST(Sum, OneInputPerSignNamedInOrder) {
 }
 
 TEST(Sum, FromParameters) {
-  const Sum sum(Parameters{{"signs", std::string("-+")}, {"width", 1.0}});
-  EXPECT_EQ(BlockHarness(sum).SetInput(0, 4.0).SetInput(1, 1.5).OutputValue(0), -2.5);
+  const auto sum = StandardBlocks().Make("Sum", {{"signs", std::string("-+")}, {"width", 1.0}});
+  EXPECT_EQ(BlockHarness(*sum).SetInput(0, 4.0).SetInput(1, 1.5).OutputValue(0), -2.5);
 }
 
 TEST(Sum, RejectsBadSignsAndWidths) {
-  ExpectParameterError([] { Sum(""); }, "signs", "per input");
-  ExpectParameterError([] { Sum("+*"); }, "signs", "may hold only '+' or '-'");
-  ExpectParameterError([] { Sum("++", 0); }, "width", "must be at least 1");
+  ExpectParameterError([] { Sum(SumSettings{.signs = ""}); }, "signs", "per input");
+  ExpectParameterError([] { Sum(SumSettings{.signs = "+*"}); }, "signs",
+                       "may hold only '+' or '-'");
+  ExpectParameterError([] { Sum(SumSettings{.width = 0}); }, "width", "must be at least 1");
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
+#include <cmath>
 
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
@@ -13,6 +15,11 @@ namespace {
 using testing::ExpectParameterError;
 using testing::ExpectVectorNear;
 using testing::Vec;
+
+// numerator / denominator, coefficients from the highest power of s down.
+TransferFunctionSettings Ratio(std::vector<double> numerator, std::vector<double> denominator) {
+  return {.numerator = std::move(numerator), .denominator = std::move(denominator)};
+}
 
 double Polynomial(const std::vector<double>& coefficients, double s) {
   double value = 0;
@@ -29,7 +36,7 @@ double Evaluate(const StateSpaceMatrices& m, double s) {
 
 TEST(TransferFunction, FirstOrderLag) {
   // 1 / (s + 1): x' = -x + u, y = x.
-  const TransferFunction lag({1}, {1, 1});
+  const TransferFunction lag(Ratio({1}, {1, 1}));
   EXPECT_EQ(lag.type(), "TransferFunction");
   EXPECT_FALSE(lag.output_port(0).feedthrough.DependsOn(0));
   BlockHarness h(lag);
@@ -51,7 +58,7 @@ TEST(TransferFunction, ControllableCanonicalFormOfASecondOrderSystem) {
 TEST(TransferFunction, BiproperHasFeedthroughAndIsNormalised) {
   // (s + 3) / (2 s + 2) = (0.5 s + 1.5) / (s + 1) = 0.5 + 1 / (s + 1): A = [-1], B = [1], C = [1],
   // D = [0.5].
-  const TransferFunction g({1, 3}, {2, 2});
+  const TransferFunction g(Ratio({1, 3}, {2, 2}));
   EXPECT_TRUE(g.output_port(0).feedthrough.DependsOn(0));
   const StateSpaceMatrices& m = g.matrices();
   EXPECT_EQ(m.a(0, 0), -1);
@@ -73,37 +80,51 @@ TEST(TransferFunction, RealisationReproducesTheTransferFunction) {
 }
 
 TEST(TransferFunction, LeadingNumeratorZerosAreDropped) {
-  const TransferFunction g({0, 0, 1}, {1, 1});  // 1 / (s + 1)
+  const TransferFunction g(Ratio({0, 0, 1}, {1, 1}));  // 1 / (s + 1)
   EXPECT_FALSE(g.output_port(0).feedthrough.DependsOn(0));
   EXPECT_EQ(g.continuous_state_size(), 1);
 }
 
 TEST(TransferFunction, ZeroNumeratorGivesZero) {
-  const TransferFunction g({0}, {1, 2});  // 0 / (s + 2)
+  const TransferFunction g(Ratio({0}, {1, 2}));  // 0 / (s + 2)
   EXPECT_EQ(BlockHarness(g).SetContinuousState(Vec({3})).SetInput(0, 5.0).OutputValue(0), 0);
 }
 
 TEST(TransferFunction, ConstantDenominatorIsAPureGain) {
-  const TransferFunction g(
-      Parameters{{"numerator", std::vector<double>{4}}, {"denominator", std::vector<double>{2}}});
-  EXPECT_EQ(g.continuous_state_size(), 0);
-  EXPECT_EQ(BlockHarness(g).SetInput(0, 3.0).OutputValue(0), 6);  // 4 / 2 * 3
+  const auto g = StandardBlocks().Make(
+      "TransferFunction",
+      {{"numerator", std::vector<double>{4}}, {"denominator", std::vector<double>{2}}});
+  EXPECT_EQ(g->continuous_state_size(), 0);
+  EXPECT_EQ(BlockHarness(*g).SetInput(0, 3.0).OutputValue(0), 6);  // 4 / 2 * 3
 }
 
 TEST(TransferFunction, RejectsBadPolynomials) {
-  ExpectParameterError([] { TransferFunction({1}, {}); }, "denominator",
+  ExpectParameterError([] { TransferFunction(Ratio({1}, {})); }, "denominator",
                        "at least one coefficient");
   ExpectParameterError(
       [] {
-        TransferFunction({1}, {0, 1});
+        TransferFunction(Ratio({1}, {0, 1}));
       },
       "denominator", "nonzero leading coefficient");
   ExpectParameterError(
       [] {
-        TransferFunction({}, {1, 1});
+        TransferFunction(Ratio({}, {1, 1}));
       },
       "numerator", "at least one coefficient");
-  ExpectParameterError([] { TransferFunction({1, 0, 0}, {1, 1}); }, "numerator", "proper");
+  ExpectParameterError([] { TransferFunction(Ratio({1, 0, 0}, {1, 1})); }, "numerator", "proper");
+}
+
+TEST(TransferFunction, RejectsCoefficientsThatAreNotFinite) {
+  ExpectParameterError(
+      [] {
+        TransferFunction(Ratio({NAN}, {1, 1}));
+      },
+      "numerator", "must be finite in every element, got [nan]");
+  ExpectParameterError(
+      [] {
+        TransferFunction(Ratio({1}, {1, INFINITY}));
+      },
+      "denominator", "must be finite in every element, got [1 inf]");
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "blocks/standard_blocks.h"
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 
@@ -15,7 +16,7 @@ using testing::ExpectVectorNear;
 using testing::Vec;
 
 TEST(ZeroOrderHold, OutputIsTheHeldSampleUpdateTakesTheInput) {
-  const ZeroOrderHold hold(0.1, 0.05, 2);
+  const ZeroOrderHold hold(ZeroOrderHoldSettings{.period = 0.1, .offset = 0.05, .width = 2});
   EXPECT_EQ(hold.sample_time().period, 0.1);
   EXPECT_EQ(hold.sample_time().offset, 0.05);
   EXPECT_FALSE(hold.output_port(0).feedthrough.DependsOn(0));
@@ -27,17 +28,21 @@ TEST(ZeroOrderHold, OutputIsTheHeldSampleUpdateTakesTheInput) {
 }
 
 TEST(ZeroOrderHold, FromParameters) {
-  const ZeroOrderHold hold(Parameters{{"period", 0.25}, {"offset", 0.0}, {"width", 1.0}});
-  EXPECT_EQ(hold.sample_time().period, 0.25);
-  EXPECT_EQ(BlockHarness(hold).SetInput(0, 7.0).DiscreteUpdate()[0], 7);
+  const auto hold =
+      StandardBlocks().Make("ZeroOrderHold", {{"period", 0.25}, {"offset", 0.0}, {"width", 1.0}});
+  EXPECT_EQ(hold->sample_time().period, 0.25);
+  EXPECT_EQ(BlockHarness(*hold).SetInput(0, 7.0).DiscreteUpdate()[0], 7);
 }
 
 TEST(ZeroOrderHold, RejectsBadSampleTimesAndWidths) {
-  ExpectParameterError([] { ZeroOrderHold(0); }, "period", "must be positive");
-  ExpectParameterError([] { ZeroOrderHold(-0.1); }, "period", "must be positive");
-  ExpectParameterError([] { ZeroOrderHold{INFINITY}; }, "period", "finite");
-  ExpectParameterError([] { ZeroOrderHold(0.1, -0.01); }, "offset", "must be non-negative");
-  ExpectParameterError([] { ZeroOrderHold(0.1, 0, 0); }, "width", "must be at least 1");
+  using S = ZeroOrderHoldSettings;
+  ExpectParameterError([] { ZeroOrderHold(S{.period = 0}); }, "period", "must be positive");
+  ExpectParameterError([] { ZeroOrderHold(S{.period = -0.1}); }, "period", "must be positive");
+  ExpectParameterError([] { ZeroOrderHold(S{.period = INFINITY}); }, "period", "finite");
+  ExpectParameterError([] { ZeroOrderHold(S{.period = NAN}); }, "period", "got nan");
+  ExpectParameterError([] { ZeroOrderHold(S{.offset = -0.01}); }, "offset", "must be non-negative");
+  ExpectParameterError([] { ZeroOrderHold(S{.offset = INFINITY}); }, "offset", "finite");
+  ExpectParameterError([] { ZeroOrderHold(S{.width = 0}); }, "width", "must be at least 1");
 }
 
 }  // namespace

@@ -2,13 +2,16 @@
 // The solver behind a name: one Boost.Odeint stepper wrapped so the simulator can take a step up
 // to a limit, ask for the state anywhere inside the last step (for event location and the
 // output grid), and restart after a discontinuity. Internal to the simulator.
+//
+// This header holds standard-library types only: simulator_rosenbrock4.cc includes it and is
+// compiled as C++17 (Boost 1.74's uBLAS does not build as C++20), and a header shared across the
+// two standards must mean the same thing in both.
 
 #include <boost/numeric/odeint/util/odeint_error.hpp>
 #include <memory>
 #include <vector>
 
-#include "core/compiled_model.h"
-#include "core/simulator.h"
+#include "core/simulator_config.h"
 
 namespace blocksim {
 
@@ -19,7 +22,18 @@ struct StepSizeUnderflow {
   double step;
 };
 
-class Simulator::Stepper {
+// The right-hand side x' = f(t, x) of a whole model, as a plain function and its context.
+struct RightHandSide {
+  void* context;
+  void (*evaluate)(void* context, const double* x, double* dxdt, double t);
+
+  void Evaluate(const double* x, double* dxdt, double t) const { evaluate(context, x, dxdt, t); }
+  void operator()(const std::vector<double>& x, std::vector<double>& dxdt, double t) const {
+    evaluate(context, x.data(), dxdt.data(), t);
+  }
+};
+
+class Stepper {
  public:
   virtual ~Stepper() = default;
 
@@ -39,24 +53,6 @@ class Simulator::Stepper {
 
  protected:
   long rejected_steps_ = 0;
-};
-
-// The right-hand side x' = f(t, x) of a whole compiled model.
-struct ModelSystem {
-  CompiledModel* model;
-  long* evaluations;
-
-  void Evaluate(const double* x, double* dxdt, double t) const {
-    EvaluationBuffers& buffers = model->buffers();
-    buffers.time = t;
-    buffers.continuous = x;
-    model->EvaluateOutputs();
-    model->EvaluateDerivatives(dxdt);
-    ++*evaluations;
-  }
-  void operator()(const std::vector<double>& x, std::vector<double>& dxdt, double t) const {
-    Evaluate(x.data(), dxdt.data(), t);
-  }
 };
 
 // Below this a step no longer moves time meaningfully.
@@ -87,11 +83,10 @@ double DenseStepUpTo(Dense& dense, System system, double limit, StateType& scrat
 }
 
 // The stiff solver, built in its own translation unit (see simulator_rosenbrock4.cc).
-std::unique_ptr<Simulator::Stepper> MakeRosenbrock4Stepper(const SimulatorConfig& config,
-                                                           ModelSystem system);
+std::unique_ptr<Stepper> MakeRosenbrock4Stepper(const SimulatorConfig& config,
+                                                RightHandSide system);
 
 // Throws Error naming the solver if `config` asks for one blocksim does not have.
-std::unique_ptr<Simulator::Stepper> MakeStepper(const SimulatorConfig& config,
-                                                ModelSystem system);
+std::unique_ptr<Stepper> MakeStepper(const SimulatorConfig& config, RightHandSide system);
 
 }  // namespace blocksim
