@@ -2,13 +2,22 @@
 # whole CLI in-process; the executable is only main.cc.
 configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/version.h @ONLY)
 
+# `blocksim draw` lays diagrams out with Graphviz (Debian's libgraphviz-dev).
+pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
+
 add_library(blocksim_app STATIC
   block_docs.cc
   blocks_command.cc
   cli.cc
   csv_reader.cc
+  diagram_graph.cc
+  diagram_labels.cc
+  draw_command.cc
   error_report.cc
+  feedback_wires.cc
   figure_builder.cc
+  graphviz_render.cc
+  key_parameters.cc
   metrics.cc
   paper_report.cc
   plot_command.cc
@@ -21,7 +30,8 @@ target_include_directories(blocksim_app PUBLIC
   ${PROJECT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(blocksim_app PUBLIC
-  blocksim::loader blocksim::blocks blocksim::renderer CLI11::CLI11 nlohmann_json::nlohmann_json)
+  blocksim::loader blocksim::blocks blocksim::renderer CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE PkgConfig::GVC)
 target_compile_features(blocksim_app PUBLIC cxx_std_20)
 blocksim_warnings(blocksim_app)
 

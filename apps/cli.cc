@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "apps/blocks_command.h"
+#include "apps/draw_command.h"
 #include "apps/plot_command.h"
 #include "apps/report_command.h"
 #include "apps/run_command.h"
@@ -44,6 +45,7 @@ struct Commands {
   ValidateOptions validate;
   BlocksOptions blocks;
   PlotOptions plot;
+  DrawOptions draw;
   ReportOptions report;
 };
 
@@ -120,6 +122,20 @@ CLI::App* AddPlot(CLI::App& app, Commands& c) {
   return plot;
 }
 
+CLI::App* AddDraw(CLI::App& app, Commands& c) {
+  CLI::App* draw = app.add_subcommand(
+      "draw", "Draw the block diagram (blocks, ports, wires, subsystems) as SVG or PNG");
+  draw->add_option("file", c.draw.file, "Diagram file (XML)")->required()->type_name("FILE");
+  draw->add_option("-o,--output", c.draw.output, "Image to write: .svg or .png")
+      ->type_name("IMAGE")
+      ->required();
+  draw->add_option("--depth", c.draw.depth,
+                   "Subsystem levels to open (0: every model block as one box; default: all)")
+      ->type_name("N")
+      ->check(CLI::NonNegativeNumber);
+  return draw;
+}
+
 CLI::App* AddReport(CLI::App& app, Commands& c) {
   CLI::App* report = app.add_subcommand(
       "report", "Write DIR/report.md: a paper's reported numbers beside the runs in DIR");
@@ -157,6 +173,7 @@ int RunBlocksim(const std::vector<std::string>& args, std::ostream& out, std::os
   CLI::App* validate = AddValidate(app, c);
   CLI::App* blocks = AddBlocks(app, c);
   CLI::App* plot = AddPlot(app, c);
+  CLI::App* draw = AddDraw(app, c);
   CLI::App* report = AddReport(app, c);
 
   std::vector<const char*> argv = {"blocksim"};
@@ -177,6 +194,7 @@ int RunBlocksim(const std::vector<std::string>& args, std::ostream& out, std::os
     if (validate->parsed()) return ValidateCommand(c.validate, out, err);
     if (blocks->parsed()) return BlocksCommand(c.blocks, out, err);
     if (plot->parsed()) return PlotCommand(c.plot, out, err);
+    if (draw->parsed()) return DrawCommand(c.draw, out, err);
     if (report->parsed()) return ReportCommand(c.report, out, err);
   } catch (const std::exception& error) {
     err << "blocksim: error: " << error.what() << '\n';

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libboost-dev libpugixml-dev libmuparser-dev libcli11-dev nlohmann-json3-dev
-  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core
+  libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core libgraphviz-dev graphviz
   libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils
 )
 

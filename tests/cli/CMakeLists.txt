@@ -6,6 +6,9 @@ blocksim_test(NAME cli_tests
     block_docs_test.cc
     cli_test.cc
     csv_reader_test.cc
+    diagram_graph_test.cc
+    draw_test.cc
+    feedback_wires_test.cc
     metrics_test.cc
     plot_test.cc
     progress_bar_test.cc
