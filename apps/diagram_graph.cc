@@ -4,7 +4,7 @@
 
 #include "apps/feedback_wires.h"
 #include "apps/key_parameters.h"
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim {
 namespace {

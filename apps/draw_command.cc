@@ -8,8 +8,8 @@
 #include "apps/error_report.h"
 #include "apps/graphviz_render.h"
 #include "blocks/standard_blocks.h"
-#include "core/atomic_file.h"
-#include "core/errors.h"
+#include "core/base/atomic_file.h"
+#include "core/base/errors.h"
 #include "core/loader/diagram_loader.h"
 
 namespace blocksim {

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "apps/diagram_labels.h"
-#include "core/errors.h"
+#include "core/base/errors.h"
 
 namespace blocksim {
 namespace {

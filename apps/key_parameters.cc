@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstdint>
 
 namespace blocksim {
 namespace {
@@ -43,6 +44,7 @@ std::string ShortValue(const ParameterValue& value, ParameterKind kind) {
     }
     return text + (vector->size() > kVectorElementsShown ? " ...]" : "]");
   }
+  if (const auto* seed = std::get_if<std::uint64_t>(&value)) return std::to_string(*seed);
   return std::get<std::string>(value);
 }
 

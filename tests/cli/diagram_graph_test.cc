@@ -124,24 +124,28 @@ TEST(DrawGraphTest, LeafBoxesShowTypeAndKeyParameters) {
   EXPECT_EQ(load.type, "Step");
   EXPECT_EQ(load.details, (std::vector<std::string>{"time=5", "after=2"}));
   const GraphNode& eso = Node(graph, "nleso/eso");
-  EXPECT_EQ(eso.details, (std::vector<std::string>{"x0=[0.5 0 0]"}));
+  // Required parameters have no default, so they always show: the first three, then a count.
+  EXPECT_EQ(eso.details,
+            (std::vector<std::string>{"w0=35", "b0=1.755", "x0=[0.5 0 0]", "+5 more"}));
   EXPECT_EQ(eso.inputs, (std::vector<std::string>{"y", "u"}));
   EXPECT_EQ(eso.outputs, (std::vector<std::string>{"xhat"}));
-  // The LESO controller's feedback gains are not the Inlsef defaults (the NLESO's are).
   EXPECT_EQ(Node(graph, "leso/inlsef").details,
             (std::vector<std::string>{"k11=1.764", "k12=0.7195", "k21=0.7622", "+5 more"}));
-  EXPECT_TRUE(Node(graph, "nleso/inlsef").details.empty());
+  EXPECT_EQ(Node(graph, "nleso/inlsef").details,
+            (std::vector<std::string>{"k11=1.956", "k12=1.222", "k21=0.5023", "+5 more"}));
 }
 
 TEST(DrawKeyParametersTest, ShowsWhatDiffersFromTheDefaultsUpToALimit) {
-  const BlockType type{
-      .name = "T",
-      .category = "math",
-      .summary = "",
-      .equations = "",
-      .parameters = {Number("a", 1.0, "", ""), Number("b", 1.0, "", ""), Number("c", 1.0, "", ""),
-                     Number("d", std::nullopt, "", ""), Number("e", 1.0, "", "")},
-      .make = nullptr};
+  auto number = [](std::string name, std::optional<double> default_value) {
+    ParameterSpec spec;
+    spec.name = std::move(name);
+    if (default_value) spec.default_value = *default_value;
+    return spec;
+  };
+  BlockType type;
+  type.name = "T";
+  type.parameters = {number("a", 1.0), number("b", 1.0), number("c", 1.0),
+                     number("d", std::nullopt), number("e", 1.0)};
   const Parameters all_set{{"a", 2.0}, {"b", 1.0}, {"c", 3.0}, {"d", 4.0}, {"e", 5.0}};
   EXPECT_EQ(KeyParameters(all_set, type),
             (std::vector<std::string>{"a=2", "c=3", "d=4", "+1 more"}));

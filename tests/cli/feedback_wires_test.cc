@@ -36,8 +36,8 @@ TEST(DrawFeedbackWiresTest, TheMeasurementsReturningFromEachDriveCloseTheLoops) 
 
 TEST(DrawFeedbackWiresTest, ALoopNoSourceReachesIsOpenedOnce) {
   Diagram ring("ring");
-  ring.Add<Gain>("a", 1.0, 1);
-  ring.Add<Gain>("b", 1.0, 1);
+  ring.Add<Gain>("a", GainSettings{});
+  ring.Add<Gain>("b", GainSettings{});
   ring.Connect("a.y", "b.u");
   ring.Connect("b.y", "a.u");
   EXPECT_EQ(FeedbackWires(ring), (std::vector<bool>{false, true}));
@@ -47,7 +47,7 @@ TEST(DrawFeedbackWiresTest, AnInportAndAnOutportOfOneNameAreNoLoop) {
   Diagram model("pass");
   model.AddInport("x");
   model.AddOutport("x");
-  model.Add<Gain>("gain", 2.0, 1);
+  model.Add<Gain>("gain", GainSettings{.k = 2});
   model.Connect("x", "gain.u");
   model.Connect("gain.y", "x");
   EXPECT_EQ(FeedbackWires(model), (std::vector<bool>{false, false}));
