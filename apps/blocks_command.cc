@@ -1,12 +1,11 @@
 #include "apps/blocks_command.h"
 
 #include "apps/block_docs.h"
-#include "blocks/standard_blocks.h"
 
 namespace blocksim {
 
-int BlocksCommand(const BlocksOptions& options, std::ostream& out, std::ostream& err) {
-  const BlockRegistry& registry = StandardBlocks();
+int BlocksCommand(const BlocksOptions& options, const BlockRegistry& registry, std::ostream& out,
+                  std::ostream& err) {
   const DocStyle style = options.markdown ? DocStyle::kMarkdown : DocStyle::kText;
   if (options.type.empty()) {
     out << (options.markdown ? BlocksMarkdown(registry) : ListBlockTypes(registry));

@@ -4,6 +4,8 @@
 #include <ostream>
 #include <string>
 
+#include "core/block_registry.h"
+
 namespace blocksim {
 
 struct BlocksOptions {
@@ -12,6 +14,7 @@ struct BlocksOptions {
 };
 
 // Returns the exit code: 0, or 1 for an unknown type.
-int BlocksCommand(const BlocksOptions& options, std::ostream& out, std::ostream& err);
+int BlocksCommand(const BlocksOptions& options, const BlockRegistry& registry, std::ostream& out,
+                  std::ostream& err);
 
 }  // namespace blocksim

@@ -11,6 +11,7 @@
 #include "apps/run_command.h"
 #include "apps/validate_command.h"
 #include "apps/version.h"
+#include "blocks/standard_blocks.h"
 #include "core/loader/seed.h"
 #include "core/simulator_config.h"
 
@@ -155,9 +156,9 @@ void CollectRunSettings(const CLI::App& run, Commands& c) {
     const size_t equals = assignment.find('=');
     c.run.load.overrides.emplace_back(assignment.substr(0, equals), assignment.substr(equals + 1));
   }
-  if (run.count("--solver")) c.run.settings.solver = c.solver;
-  if (run.count("--stop")) c.run.settings.stop = c.stop;
-  if (run.count("--step")) c.run.settings.step = c.step;
+  if (run.count("--solver")) c.run.load.simulation.solver = c.solver;
+  if (run.count("--stop")) c.run.load.simulation.stop = c.stop;
+  if (run.count("--step")) c.run.load.simulation.step = c.step;
   if (run.count("--seed")) c.run.load.seed = c.seed;
 }
 
@@ -185,16 +186,18 @@ int RunBlocksim(const std::vector<std::string>& args, std::ostream& out, std::os
     return code == 0 ? kExitOk : kExitUsage;
   }
 
+  // The one place the CLI reaches the standard library of blocks; commands are given it.
+  const BlockRegistry& registry = StandardBlocks();
   try {
     if (run->parsed()) {
       CollectRunSettings(*run, c);
       c.run.progress = terminal.stderr_is_terminal;
-      return RunCommand(c.run, out, err);
+      return RunCommand(c.run, registry, out, err);
     }
-    if (validate->parsed()) return ValidateCommand(c.validate, out, err);
-    if (blocks->parsed()) return BlocksCommand(c.blocks, out, err);
+    if (validate->parsed()) return ValidateCommand(c.validate, registry, out, err);
+    if (blocks->parsed()) return BlocksCommand(c.blocks, registry, out, err);
     if (plot->parsed()) return PlotCommand(c.plot, out, err);
-    if (draw->parsed()) return DrawCommand(c.draw, out, err);
+    if (draw->parsed()) return DrawCommand(c.draw, registry, out, err);
     if (report->parsed()) return ReportCommand(c.report, out, err);
   } catch (const std::exception& error) {
     err << "blocksim: error: " << error.what() << '\n';

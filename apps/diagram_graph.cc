@@ -213,9 +213,8 @@ class GraphBuilder {
 
 }  // namespace
 
-DiagramGraph BuildDiagramGraph(const LoadedDiagram& loaded, const BlockRegistry& registry,
-                               int depth) {
-  return GraphBuilder(loaded, registry).Build(loaded.diagram, depth);
+DiagramGraph BuildDiagramGraph(const LoadedFile& file, const BlockRegistry& registry, int depth) {
+  return GraphBuilder(file.loaded, registry).Build(file.diagram, depth);
 }
 
 }  // namespace blocksim

@@ -58,7 +58,7 @@ struct DiagramGraph {
 
 // Opens subsystems down to `depth` levels (0: every top-level subsystem is a closed box). Throws
 // Error at the connection's origin for a wire to a block or port that does not exist.
-DiagramGraph BuildDiagramGraph(const LoadedDiagram& loaded, const BlockRegistry& registry,
+DiagramGraph BuildDiagramGraph(const LoadedFile& file, const BlockRegistry& registry,
                                int depth = kAllLevels);
 
 }  // namespace blocksim

@@ -35,11 +35,12 @@ void CreateParentDirectory(const std::string& output) {
 
 }  // namespace
 
-int DrawCommand(const DrawOptions& options, std::ostream& /*out*/, std::ostream& err) {
+int DrawCommand(const DrawOptions& options, const BlockRegistry& registry, std::ostream& /*out*/,
+                std::ostream& err) {
   try {
     const std::string format = ImageFormat(options.output);
-    const LoadedDiagram loaded = LoadDiagram(options.file, StandardBlocks());
-    const DiagramGraph graph = BuildDiagramGraph(loaded, StandardBlocks(), options.depth);
+    const LoadedFile file = LoadDiagram(options.file, registry);
+    const DiagramGraph graph = BuildDiagramGraph(file, registry, options.depth);
     CreateParentDirectory(options.output);
     std::vector<std::string> warnings;
     WriteFileAtomicallyVia(options.output, [&](const std::string& temp_path) {

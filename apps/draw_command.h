@@ -7,6 +7,8 @@
 
 #include "apps/diagram_graph.h"
 
+#include "core/block_registry.h"
+
 namespace blocksim {
 
 struct DrawOptions {
@@ -17,6 +19,7 @@ struct DrawOptions {
 
 // Returns 0, or 1 when the diagram cannot be loaded or the image not written; writes nothing
 // then. Graphviz's warnings go to `err`.
-int DrawCommand(const DrawOptions& options, std::ostream& out, std::ostream& err);
+int DrawCommand(const DrawOptions& options, const BlockRegistry& registry, std::ostream& out,
+                std::ostream& err);
 
 }  // namespace blocksim

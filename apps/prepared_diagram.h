@@ -1,22 +1,15 @@
 #pragma once
 // A diagram file loaded, compiled and checked, with a simulator ready to run it: what `validate`
-// stops at and `run` starts from. Command-line settings replace the diagram's before compiling.
+// stops at and `run` starts from. Overrides (LoadOptions) are applied by the loader.
 
-#include <optional>
 #include <string>
 
+#include "core/block_registry.h"
 #include "core/compiled_model.h"
 #include "core/loader/loaded_diagram.h"
 #include "core/simulator.h"
 
 namespace blocksim {
-
-// --solver, --stop, --step.
-struct SettingsOverrides {
-  std::optional<std::string> solver;
-  std::optional<double> stop;
-  std::optional<double> step;
-};
 
 // Not movable: the simulator refers to the model.
 class PreparedDiagram {
@@ -24,8 +17,8 @@ class PreparedDiagram {
   // Throws Error (naming file:line:column where the loader knows it) for anything that would
   // stop the diagram from running: load and compile errors, bad settings, unknown logged ports,
   // figure lines that refer to no logged signal.
-  PreparedDiagram(const std::string& path, const LoadOptions& options,
-                  const SettingsOverrides& settings);
+  PreparedDiagram(const std::string& path, const BlockRegistry& registry,
+                  const LoadOptions& options);
   PreparedDiagram(const PreparedDiagram&) = delete;
   PreparedDiagram& operator=(const PreparedDiagram&) = delete;
 
@@ -35,6 +28,8 @@ class PreparedDiagram {
   const Simulator& simulator() const { return simulator_; }
 
  private:
+  PreparedDiagram(LoadedFile file);
+
   LoadedDiagram loaded_;
   CompiledModel model_;
   Simulator simulator_;

@@ -10,6 +10,7 @@
 #include "apps/error_report.h"
 #include "apps/figure_builder.h"
 #include "apps/metrics.h"
+#include "apps/prepared_diagram.h"
 #include "apps/progress_bar.h"
 #include "core/base/errors.h"
 #include "renderer/render.h"
@@ -82,10 +83,10 @@ std::string Summary(const std::string& name, const Simulator& simulator, const R
 }
 
 // Returns whether the diagram ran and every output was written.
-bool RunFile(const std::string& file, const RunOptions& options, std::set<std::string>& names,
-             std::ostream& out, std::ostream& err) {
+bool RunFile(const std::string& file, const RunOptions& options, const BlockRegistry& registry,
+             std::set<std::string>& names, std::ostream& out, std::ostream& err) {
   try {
-    PreparedDiagram prepared(file, options.load, options.settings);
+    PreparedDiagram prepared(file, registry, options.load);
     const std::string& name = prepared.loaded().name;
     if (!names.insert(name).second) {
       throw Error({file}, "another diagram of this run is also named '" + name +
@@ -110,10 +111,13 @@ bool RunFile(const std::string& file, const RunOptions& options, std::set<std::s
 
 }  // namespace
 
-int RunCommand(const RunOptions& options, std::ostream& out, std::ostream& err) {
+int RunCommand(const RunOptions& options, const BlockRegistry& registry, std::ostream& out,
+               std::ostream& err) {
   std::set<std::string> names;
   bool ok = true;
-  for (const std::string& file : options.files) ok = RunFile(file, options, names, out, err) && ok;
+  for (const std::string& file : options.files) {
+    ok = RunFile(file, options, registry, names, out, err) && ok;
+  }
   return ok ? 0 : 1;
 }
 

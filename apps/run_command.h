@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "apps/prepared_diagram.h"
+#include "core/block_registry.h"
 #include "core/loader/loaded_diagram.h"
 
 namespace blocksim {
@@ -16,14 +16,14 @@ namespace blocksim {
 struct RunOptions {
   std::vector<std::string> files;
   std::string output_dir = "out";
-  LoadOptions load;  // --set, --seed
-  SettingsOverrides settings;
+  LoadOptions load;  // --set, --seed, --solver, --stop, --step
   bool quiet = false;     // print nothing but errors
   bool progress = false;  // draw a progress bar on `err` (unless quiet)
 };
 
 // Runs every file (a failing one does not stop the others); prints a one-line summary per
 // diagram to `out` unless quiet. Returns 1 if any diagram failed.
-int RunCommand(const RunOptions& options, std::ostream& out, std::ostream& err);
+int RunCommand(const RunOptions& options, const BlockRegistry& registry, std::ostream& out,
+               std::ostream& err);
 
 }  // namespace blocksim

@@ -7,11 +7,12 @@
 
 namespace blocksim {
 
-int ValidateCommand(const ValidateOptions& options, std::ostream& out, std::ostream& err) {
+int ValidateCommand(const ValidateOptions& options, const BlockRegistry& registry,
+                    std::ostream& out, std::ostream& err) {
   int status = 0;
   for (const std::string& file : options.files) {
     try {
-      PreparedDiagram prepared(file, {}, {});
+      PreparedDiagram prepared(file, registry, {});
       out << file << ": ok\n";
     } catch (const std::exception& error) {
       err << ErrorReport(error, file) << '\n';

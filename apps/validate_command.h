@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "core/block_registry.h"
+
 namespace blocksim {
 
 struct ValidateOptions {
@@ -13,6 +15,7 @@ struct ValidateOptions {
 };
 
 // Prints "FILE: ok" per valid diagram to `out` and the errors to `err`; returns 1 if any failed.
-int ValidateCommand(const ValidateOptions& options, std::ostream& out, std::ostream& err);
+int ValidateCommand(const ValidateOptions& options, const BlockRegistry& registry,
+                    std::ostream& out, std::ostream& err);
 
 }  // namespace blocksim

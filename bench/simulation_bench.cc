@@ -25,9 +25,9 @@ void BM_PaperFigure4Run(benchmark::State& state) {
       std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/paper/fig4_disturbance.xml";
   for (auto _ : state) {
     state.PauseTiming();
-    LoadedDiagram loaded = LoadDiagram(path, StandardBlocks());
-    CompiledModel model = CompileLoaded(loaded);
-    Simulator simulator(model, loaded.config, loaded.logs);
+    LoadedFile file = LoadDiagram(path, StandardBlocks());
+    CompiledModel model = CompileLoaded(std::move(file.diagram), file.loaded);
+    Simulator simulator(model, file.loaded.config, file.loaded.logs);
     state.ResumeTiming();
     benchmark::DoNotOptimize(simulator.Run());
   }

@@ -52,19 +52,32 @@ SignalSlot CompiledModel::SlotOf(int leaf, int port) const {
           leaves_[leaf].name + "." + output.name};
 }
 
-SignalSlot CompiledModel::FindSignal(const std::string& reference) const {
+namespace {
+
+SignalSlot CheckElement(SignalSlot slot, int element) {
+  if (element >= slot.width) {
+    throw CompileError({}, "element " + std::to_string(element) + " of '" + slot.name +
+                               "' is past the signal's width " + std::to_string(slot.width) +
+                               " (elements count from 0)");
+  }
+  return slot;
+}
+
+}  // namespace
+
+SignalSlot CompiledModel::FindSignal(const std::string& reference, int element) const {
   const auto dot = reference.rfind('.');
   if (dot != std::string::npos) {
     const int leaf = FindBlock(reference.substr(0, dot));
     if (leaf >= 0) {
       const int port = leaves_[leaf].block->FindOutput(reference.substr(dot + 1));
-      if (port >= 0) return SlotOf(leaf, port);
+      if (port >= 0) return CheckElement(SlotOf(leaf, port), element);
       throw CompileError({}, "block '" + reference.substr(0, dot) + "' has no output '" +
                                  reference.substr(dot + 1) + "'");
     }
   }
   for (const auto& [name, slot] : aliases_) {
-    if (name == reference) return slot;
+    if (name == reference) return CheckElement(slot, element);
   }
   throw CompileError({}, "no signal '" + reference + "' (write 'block.port', with the block's " +
                              "full name such as 'ctrl/eso.xhat')");

@@ -61,8 +61,9 @@ class CompiledModel {
   const std::vector<double>& discrete_initial_state() const { return xd0_; }
 
   // Resolves "block.port" (full block name, or a subsystem's outport such as "ctrl.u") to the
-  // signal that drives it. Throws CompileError for an unknown reference.
-  SignalSlot FindSignal(const std::string& reference) const;
+  // signal that drives it. Throws CompileError for an unknown reference, and for an `element`
+  // (counted from 0; -1 for the whole signal) past the signal's width.
+  SignalSlot FindSignal(const std::string& reference, int element = -1) const;
   // The slot of output `port` of leaf `leaf`.
   SignalSlot SlotOf(int leaf, int port) const;
   // Every output declared a performance index (OutputRole::kPerformanceIndex), as (leaf, port),

@@ -35,13 +35,8 @@ Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
   if (config_.max_step == 0) config_.max_step = (config_.stop - config_.start) / 50;
   std::vector<std::string> names;
   for (const LogRequest& request : logs) {
-    const SignalSlot slot = model_.FindSignal(request.port);
+    const SignalSlot slot = model_.FindSignal(request.port, request.element);
     const std::string name = request.name.empty() ? request.port : request.name;
-    if (request.element >= slot.width) {
-      throw CompileError({}, "log of '" + request.port + "': element " +
-                                 std::to_string(request.element) + " is outside its width " +
-                                 std::to_string(slot.width));
-    }
     if (request.element >= 0 || slot.width == 1) {
       log_offsets_.push_back(slot.offset + std::max(request.element, 0));
       names.push_back(name);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <random>
 
+#include "core/base/hash64.h"
+
 namespace blocksim {
 namespace {
 
@@ -17,15 +19,6 @@ const ParameterTable<GaussianNoiseSettings>& Table() {
        Field("period", &S::period, "s", "the time between draws").Rule(Positive()),
        Field("offset", &S::offset, "s", "the time of the first draw").Rule(NonNegative())});
   return table;
-}
-
-// The SplitMix64 finaliser (Steele, Lea and Flood, 2014): a bijection on 64-bit words in which
-// every output bit depends on every input bit, so neighbouring (seed, index) pairs seed unrelated
-// engines.
-std::uint64_t Mix(std::uint64_t z) {
-  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-  return z ^ (z >> 31);
 }
 
 }  // namespace
@@ -49,7 +42,9 @@ BlockType GaussianNoise::Describe() {
 }
 
 double GaussianNoise::StandardNormal(std::uint64_t seed, std::uint64_t index) {
-  std::mt19937_64 engine(Mix(Mix(seed) + index));
+  // Mix64 makes every bit of the engine's seed depend on every bit of (seed, index), so
+  // neighbouring pairs seed unrelated engines.
+  std::mt19937_64 engine(Mix64(Mix64(seed) + index));
   return std::normal_distribution<double>(0.0, 1.0)(engine);
 }
 

@@ -6,6 +6,7 @@ blocksim_library(NAME loader
     compile_loaded.cc
     diagram_builder.cc
     diagram_loader.cc
+    diagram_source.cc
     element_rules.cc
     expression.cc
     figure_parser.cc

@@ -3,21 +3,15 @@
 
 namespace blocksim {
 
-CompiledModel CompileLoaded(LoadedDiagram& loaded) {
-  CompiledModel model = CompiledModel::Compile(std::move(loaded.diagram));
+CompiledModel CompileLoaded(Diagram diagram, const LoadedDiagram& loaded) {
+  CompiledModel model = CompiledModel::Compile(std::move(diagram));
   for (size_t i = 0; i < loaded.logs.size(); ++i) {
     const LogRequest& log = loaded.logs[i];
-    const Origin& origin = loaded.log_origins[i];
-    SignalSlot slot;
     try {
-      slot = model.FindSignal(log.port);
+      model.FindSignal(log.port, log.element);
     } catch (const CompileError& e) {
-      throw CompileError(origin, "<signal port=\"" + log.port + "\">: " + e.message());
-    }
-    if (log.element >= slot.width) {
-      throw CompileError(origin, "<signal port=\"" + log.port + "\">: element " +
-                                     std::to_string(log.element) + " is past the signal's width " +
-                                     std::to_string(slot.width) + " (elements count from 0)");
+      throw CompileError(loaded.log_origins[i], "<signal port=\"" + log.port + "\">: " +
+                                                    e.message());
     }
   }
   return model;

@@ -1,28 +1,50 @@
 #include "core/loader/diagram_builder.h"
 
 #include <algorithm>
-#include <filesystem>
 
+#include "core/base/join_names.h"
 #include "core/loader/block_builder.h"
 #include "core/loader/parameter_scope.h"
-#include "core/loader/spec_parser.h"
-#include "core/loader/xml_source.h"
 
 namespace blocksim {
-namespace {
 
-std::string CanonicalKey(const std::filesystem::path& path) {
-  return std::filesystem::weakly_canonical(path).string();
+DiagramBuilder::DiagramBuilder(const DiagramSource& source, const BlockRegistry& registry,
+                               std::uint64_t run_seed, std::vector<InstanceOverride> overrides)
+    : source_(source), registry_(registry), run_seed_(run_seed), overrides_(std::move(overrides)) {}
+
+Diagram DiagramBuilder::Build(const Scope& scope) {
+  chain_ = {&source_.diagram()};
+  Diagram diagram = BuildFile(source_.diagram(), scope, "");
+  CheckEveryOverrideApplied(source_.diagram());
+  return diagram;
 }
 
-}  // namespace
+BlockSpec DiagramBuilder::Overridden(const BlockSpec& block, const std::string& full_name) {
+  BlockSpec result = block;
+  for (InstanceOverride& override : overrides_) {
+    if (override.instance != full_name) continue;
+    override.applied = true;
+    const auto written = std::find_if(result.arguments.begin(), result.arguments.end(),
+                                      [&](const Argument& a) { return a.name == override.attribute; });
+    if (written != result.arguments.end()) {
+      written->text = override.text;
+    } else {
+      result.arguments.push_back({override.attribute, override.text});
+    }
+  }
+  return result;
+}
 
-DiagramBuilder::DiagramBuilder(const BlockRegistry& registry, std::uint64_t run_seed)
-    : registry_(registry), run_seed_(run_seed) {}
-
-Diagram DiagramBuilder::Build(const DiagramSpec& spec, const Scope& scope) {
-  chain_ = {{CanonicalKey(spec.path), spec.path}};
-  return BuildFile(spec, scope, "");
+void DiagramBuilder::CheckEveryOverrideApplied(const DiagramSpec& diagram) const {
+  for (const InstanceOverride& override : overrides_) {
+    if (override.applied) continue;
+    std::vector<std::string> names;
+    for (const BlockInstance& instance : instances_) names.push_back(instance.full_name);
+    throw Error(diagram.origin, "--set " + override.instance + "." + override.attribute + "=" +
+                                    override.text + ": diagram '" + diagram.name +
+                                    "' has no block '" + override.instance + "' (its blocks: " +
+                                    JoinNames(names) + ", and the model instances above them)");
+  }
 }
 
 Diagram DiagramBuilder::BuildFile(const DiagramSpec& spec, const Scope& scope,
@@ -30,10 +52,11 @@ Diagram DiagramBuilder::BuildFile(const DiagramSpec& spec, const Scope& scope,
   Diagram diagram(spec.name);
   for (const PortSpec& port : spec.inports) diagram.AddInport(port.name, port.origin);
   for (const PortSpec& port : spec.outports) diagram.AddOutport(port.name, port.origin);
-  for (const BlockSpec& block : spec.blocks) {
-    const std::string full_name = prefix + block.name;
+  for (const BlockSpec& written : spec.blocks) {
+    const std::string full_name = prefix + written.name;
+    const BlockSpec block = Overridden(written, full_name);
     if (block.is_model()) {
-      AddModelBlock(diagram, spec, block, scope, full_name);
+      AddModelBlock(diagram, source_.Model(written), block, scope, full_name);
     } else {
       BuiltBlock built = BuildBlock(block, full_name, scope, registry_, run_seed_);
       diagram.Add(block.name, std::move(built.block), std::move(built.recipe), block.origin);
@@ -46,47 +69,26 @@ Diagram DiagramBuilder::BuildFile(const DiagramSpec& spec, const Scope& scope,
   return diagram;
 }
 
-void DiagramBuilder::AddModelBlock(Diagram& diagram, const DiagramSpec& including,
+void DiagramBuilder::AddModelBlock(Diagram& diagram, const DiagramSpec& model,
                                    const BlockSpec& block, const Scope& scope,
                                    const std::string& full_name) {
-  Include include;
-  const DiagramSpec& model = LoadModel(including, block, full_name, include);
+  const std::string instance = "block '" + full_name + "'";
+  const auto cycle = std::find(chain_.begin(), chain_.end(), &model);
+  if (cycle != chain_.end()) {
+    std::string chain;
+    for (auto it = cycle; it != chain_.end(); ++it) chain += (*it)->path + " -> ";
+    throw Error(block.origin,
+                instance + ": model '" + model.path + "' includes itself: " + chain + model.path);
+  }
+  if (static_cast<int>(chain_.size()) > kMaxModelNesting) {
+    throw Error(block.origin, instance + ": models nest more than " +
+                                  std::to_string(kMaxModelNesting) + " levels deep");
+  }
   const Scope model_scope = EvaluateModelParameters(model, block, full_name, scope);
-  chain_.push_back(std::move(include));
+  chain_.push_back(&model);
   Diagram subsystem = BuildFile(model, model_scope, full_name + "/");
   chain_.pop_back();
   diagram.AddSubsystem(block.name, std::move(subsystem), block.origin);
-}
-
-const DiagramSpec& DiagramBuilder::LoadModel(const DiagramSpec& including, const BlockSpec& block,
-                                             const std::string& full_name, Include& include) {
-  const std::string instance = "block '" + full_name + "'";
-  const std::filesystem::path path =
-      (std::filesystem::path(including.path).parent_path() / block.src).lexically_normal();
-  include.display = path.string();
-  if (!std::filesystem::is_regular_file(path)) {
-    throw Error(block.origin, instance + ": model file '" + block.src +
-                                  "' not found (looked for '" + include.display + "')");
-  }
-  include.key = CanonicalKey(path);
-  const auto cycle = std::find_if(chain_.begin(), chain_.end(),
-                                  [&](const Include& i) { return i.key == include.key; });
-  if (cycle != chain_.end()) {
-    std::string chain;
-    for (auto it = cycle; it != chain_.end(); ++it) chain += it->display + " -> ";
-    throw Error(block.origin, instance + ": model '" + include.display +
-                                  "' includes itself: " + chain + include.display);
-  }
-  auto cached = models_.find(include.key);
-  if (cached == models_.end()) {
-    DiagramSpec spec = ParseSpec(XmlSource::Read(include.display));
-    if (spec.kind != FileKind::kModel) {
-      throw Error(block.origin, instance + ": '" + include.display +
-                                    "' is a <diagram>; type=\"model\" blocks name <model> files");
-    }
-    cached = models_.emplace(include.key, std::move(spec)).first;
-  }
-  return cached->second;
 }
 
 }  // namespace blocksim

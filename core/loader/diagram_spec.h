@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "core/base/errors.h"
-#include "core/loader/loaded_diagram.h"
+#include "core/loader/figure_spec.h"
 #include "core/simulator_config.h"
 
 namespace blocksim {

@@ -5,6 +5,7 @@
 
 #include "core/base/join_names.h"
 #include "core/base/numbers.h"
+#include "core/loader/seed.h"
 
 namespace blocksim {
 namespace {
@@ -16,7 +17,11 @@ std::string JoinRules(std::initializer_list<ChildRule> rules) {
 }  // namespace
 
 std::string DescribeAttribute(const XmlElement& element, std::string_view attribute) {
-  return "attribute '" + std::string(attribute) + "' of <" + element.name + ">";
+  return DescribeAttribute(element.name, attribute);
+}
+
+std::string DescribeAttribute(std::string_view element, std::string_view attribute) {
+  return "attribute '" + std::string(attribute) + "' of <" + std::string(element) + ">";
 }
 
 void CheckAttributes(const XmlElement& element, std::initializer_list<std::string_view> allowed) {
@@ -83,6 +88,16 @@ int PlainInteger(const XmlElement& element, std::string_view attribute, const st
                                     std::to_string(minimum) + ", got '" + text + "'");
   }
   return static_cast<int>(*value);
+}
+
+std::uint64_t PlainSeed(const XmlElement& element, std::string_view attribute,
+                        const std::string& text) {
+  const std::optional<std::uint64_t> seed = ParseSeed(text);
+  if (!seed) {
+    throw Error(element.origin, DescribeAttribute(element, attribute) +
+                                    " must be a whole number from 0 to 2^64-1, got '" + text + "'");
+  }
+  return *seed;
 }
 
 std::pair<double, double> PlainRange(const XmlElement& element, std::string_view attribute,

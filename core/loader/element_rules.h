@@ -3,6 +3,7 @@
 // have, which are required, and plain (non-expression) values. Each throws Error at the
 // element's origin, naming the element and the attribute.
 
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -35,11 +36,15 @@ double PlainNumber(const XmlElement& element, std::string_view attribute, const 
 // A whole number in [minimum, 2^31).
 int PlainInteger(const XmlElement& element, std::string_view attribute, const std::string& text,
                  int minimum);
+// A seed: a whole number in [0, 2^64), read exactly.
+std::uint64_t PlainSeed(const XmlElement& element, std::string_view attribute,
+                        const std::string& text);
 // Two numbers "lo hi" with lo < hi, as for axis limits.
 std::pair<double, double> PlainRange(const XmlElement& element, std::string_view attribute,
                                      const std::string& text);
 
 // "attribute 'width' of <figure>", for messages.
 std::string DescribeAttribute(const XmlElement& element, std::string_view attribute);
+std::string DescribeAttribute(std::string_view element, std::string_view attribute);
 
 }  // namespace blocksim

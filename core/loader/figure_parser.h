@@ -3,7 +3,7 @@
 // expressions here) and checked: sizes, grid positions inside the grid and not overlapping,
 // colors, dash styles, legend and inset corners.
 
-#include "core/loader/loaded_diagram.h"
+#include "core/loader/figure_spec.h"
 #include "core/loader/xml_tree.h"
 
 namespace blocksim {

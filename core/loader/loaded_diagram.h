@@ -12,54 +12,11 @@
 
 #include "core/diagram.h"
 #include "core/base/errors.h"
+#include "core/loader/figure_spec.h"
 #include "core/parameters.h"
 #include "core/simulator_config.h"
 
 namespace blocksim {
-
-struct FigureLineSpec {
-  std::string signal;  // a logged signal's name (its `as`), or a CSV column
-  std::string label;
-  std::string color;   // "#1f77b4", a tab10 name ("tab:orange"), or empty for the palette
-  double width = 2.0;  // pixels
-  std::string dash;    // "solid", "dashed", "dotted", "dashdot"
-  Origin origin;
-};
-
-// A rectangle of data drawn enlarged in a corner of its axes.
-struct FigureInsetSpec {
-  std::pair<double, double> xlim;
-  std::pair<double, double> ylim;
-  std::string corner;  // "best", "upper right", "lower right", "upper left", "lower left"
-  Origin origin;
-};
-
-struct FigureAxesSpec {
-  int row = 0;
-  int col = 0;
-  int row_span = 1;
-  int col_span = 1;
-  std::string title;
-  std::string xlabel;
-  std::string ylabel;
-  std::optional<std::pair<double, double>> xlim;
-  std::optional<std::pair<double, double>> ylim;
-  std::string legend;  // "best" (default), "none", or a corner as for insets
-  std::vector<FigureLineSpec> lines;
-  std::vector<FigureInsetSpec> insets;
-  Origin origin;
-};
-
-struct FigureSpec {
-  std::string file;  // relative to the run's output directory
-  int width = 1600;
-  int height = 1200;
-  int rows = 1;
-  int cols = 1;
-  std::string title;
-  std::vector<FigureAxesSpec> axes;
-  Origin origin;
-};
 
 // A top-level <parameter> after evaluation (and after any --set override).
 struct DiagramParameter {
@@ -79,10 +36,11 @@ struct BlockInstance {
   Origin origin;
 };
 
+// Everything a diagram file says besides its blocks and wiring; it stays with the run while the
+// Diagram itself is compiled (LoadedFile below).
 struct LoadedDiagram {
   std::string name;
   std::string path;
-  Diagram diagram;
   SimulatorConfig config;
   std::vector<LogRequest> logs;
   std::vector<Origin> log_origins;  // log_origins[i] is where logs[i] was written
@@ -95,11 +53,31 @@ struct LoadedDiagram {
   std::uint64_t seed = 1;
 };
 
+// What LoadDiagram returns: the built diagram, which compilation consumes, and the rest.
+struct LoadedFile {
+  Diagram diagram;
+  LoadedDiagram loaded;
+};
+
+// Settings that replace the diagram's <simulation> ones (--solver, --stop, --step).
+struct SimulationOverrides {
+  std::optional<std::string> solver;
+  std::optional<double> stop;
+  std::optional<double> step;
+};
+
+// Everything a user may replace in a diagram when loading it; applied inside the loader, so that
+// a run with overrides is exactly the run of the edited file.
 struct LoadOptions {
-  // --set name=value: replaces the diagram parameter `name` before any expression is evaluated;
-  // the value is itself an expression.
+  // --set name=value, the value an expression, the last of a name winning:
+  //   "omega0"         the diagram parameter omega0, before any expression is evaluated;
+  //   "nleso.omega0"   parameter omega0 of the model instance nleso;
+  //   "nleso/eso.w0"   parameter w0 of the block nleso/eso.
+  // An instance's value is evaluated in the scope of the file that names the instance, as the
+  // attribute it replaces. An override that names nothing is an error that says what exists.
   std::vector<std::pair<std::string, std::string>> overrides;
   std::optional<std::uint64_t> seed;  // --seed
+  SimulationOverrides simulation;
 };
 
 }  // namespace blocksim

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/loader/diagram_spec.h"
+#include "core/loader/loaded_diagram.h"
 #include "core/loader/expression.h"
 
 namespace blocksim {

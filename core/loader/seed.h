@@ -10,12 +10,9 @@
 #include <optional>
 #include <string_view>
 
+#include "core/base/hash64.h"
+
 namespace blocksim {
-
-inline constexpr std::uint64_t kFnvOffsetBasis = 14695981039346656037ull;
-
-// 64-bit FNV-1a of `bytes`, continuing from `hash`.
-std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash = kFnvOffsetBasis);
 
 // `full_name` names the parameter: the block's full name, '.', the parameter's name.
 std::uint64_t DeriveBlockSeed(std::uint64_t run_seed, std::string_view full_name);

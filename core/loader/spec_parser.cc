@@ -8,20 +8,10 @@
 #include "core/loader/expression.h"
 #include "core/loader/figure_parser.h"
 #include "core/loader/port_reference.h"
-#include "core/loader/seed.h"
 #include "core/loader/xml_tree.h"
 
 namespace blocksim {
 namespace {
-
-std::uint64_t SeedAttribute(const XmlElement& element, const std::string& text) {
-  const std::optional<std::uint64_t> seed = ParseSeed(text);
-  if (!seed) {
-    throw Error(element.origin, DescribeAttribute(element, "seed") +
-                                    " must be a whole number from 0 to 2^64-1, got '" + text + "'");
-  }
-  return *seed;
-}
 
 std::vector<ParameterDefinition> ParseParameters(const XmlElement& element, FileKind kind) {
   CheckAttributes(element, {});
@@ -116,7 +106,7 @@ SimulationSpec ParseSimulation(const XmlElement& element) {
   SimulationSpec simulation{{}, std::nullopt, element.origin};
   for (const XmlAttribute& attribute : element.attributes) {
     if (attribute.name == "seed") {
-      simulation.seed = SeedAttribute(element, attribute.value);
+      simulation.seed = PlainSeed(element, "seed", attribute.value);
     } else {
       simulation.settings.push_back({attribute.name, attribute.value});
     }

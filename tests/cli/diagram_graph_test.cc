@@ -16,9 +16,8 @@ namespace blocksim {
 namespace {
 
 DiagramGraph Fig4Graph(int depth) {
-  const LoadedDiagram loaded =
-      LoadDiagram(SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks());
-  return BuildDiagramGraph(loaded, StandardBlocks(), depth);
+  const LoadedFile loaded_file = LoadDiagram(SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks());
+  return BuildDiagramGraph(loaded_file, StandardBlocks(), depth);
 }
 
 const GraphNode& Node(const DiagramGraph& graph, const std::string& id) {
@@ -105,12 +104,12 @@ TEST(DrawGraphTest, ASubsystemOutputHasTheWidthOfWhatDrivesItInside) {
   </blocks>
   <connections><connect from="one.y" to="pair.a"/><connect from="pair.y" to="gain.u"/></connections>
 </diagram>)");
-  const LoadedDiagram loaded = LoadDiagram(file, StandardBlocks());
-  const DiagramGraph closed = BuildDiagramGraph(loaded, StandardBlocks(), 0);
+  const LoadedFile loaded_file = LoadDiagram(file, StandardBlocks());
+  const DiagramGraph closed = BuildDiagramGraph(loaded_file, StandardBlocks(), 0);
   ASSERT_EQ(closed.edges.size(), 2u);
   EXPECT_EQ(closed.edges[0].label, "");
   EXPECT_EQ(closed.edges[1].label, "[2]");
-  const DiagramGraph open = BuildDiagramGraph(loaded, StandardBlocks());
+  const DiagramGraph open = BuildDiagramGraph(loaded_file, StandardBlocks());
   for (const GraphEdge& edge : open.edges) {
     const bool after_mux =
         open.nodes[edge.from_node].id == "pair/mux" || open.nodes[edge.from_node].id == "pair.y";

@@ -63,9 +63,9 @@ void Collect(const Diagram& diagram, const std::string& prefix, int depth, Expec
 }
 
 Expected ExpectedPicture(const std::string& file, int depth) {
-  const LoadedDiagram loaded = LoadDiagram(file, StandardBlocks());
+  const LoadedFile loaded_file = LoadDiagram(file, StandardBlocks());
   Expected expected;
-  Collect(loaded.diagram, "", depth, expected);
+  Collect(loaded_file.diagram, "", depth, expected);
   return expected;
 }
 
@@ -117,12 +117,12 @@ TEST_F(DrawTest, BlocksShowTypeKeyParametersAndPorts) {
 }
 
 TEST_F(DrawTest, DepthZeroDrawsEachTopLevelBlockAsOneBox) {
-  const LoadedDiagram loaded = LoadDiagram(Fig4(), StandardBlocks());
+  const LoadedFile loaded_file = LoadDiagram(Fig4(), StandardBlocks());
   const std::string svg = Svg(Fig4(), {"--depth", "0"});
   std::multiset<std::string> top_level;
-  for (const auto& entry : loaded.diagram.blocks()) top_level.insert(entry.name);
+  for (const auto& entry : loaded_file.diagram.blocks()) top_level.insert(entry.name);
   EXPECT_EQ(GroupTitles(svg, "node"), top_level);
-  EXPECT_EQ(CountOf(svg, "class=\"edge\""), loaded.diagram.connections().size());
+  EXPECT_EQ(CountOf(svg, "class=\"edge\""), loaded_file.diagram.connections().size());
   EXPECT_EQ(CountOf(svg, "class=\"cluster\""), 0u);
   EXPECT_NE(svg.find(">y_measured<"), std::string::npos);  // a closed subsystem's port
 }

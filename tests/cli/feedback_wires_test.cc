@@ -13,10 +13,9 @@ namespace blocksim {
 namespace {
 
 TEST(DrawFeedbackWiresTest, TheMeasurementsReturningFromEachDriveCloseTheLoops) {
-  const LoadedDiagram loaded =
-      LoadDiagram(SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks());
-  const std::vector<bool> feedback = FeedbackWires(loaded.diagram);
-  const auto& connections = loaded.diagram.connections();
+  const LoadedFile file = LoadDiagram(SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks());
+  const std::vector<bool> feedback = FeedbackWires(file.diagram);
+  const auto& connections = file.diagram.connections();
   ASSERT_EQ(feedback.size(), connections.size());
   std::vector<std::string> returning;
   for (size_t i = 0; i < connections.size(); ++i) {
@@ -27,7 +26,7 @@ TEST(DrawFeedbackWiresTest, TheMeasurementsReturningFromEachDriveCloseTheLoops) 
                 "nleso_drive.y_measured -> nleso.y", "nleso_drive.v_applied -> nleso.u_applied",
                 "leso_drive.y_measured -> leso.y", "leso_drive.v_applied -> leso.u_applied"}));
   // Inside the models signals only flow forward.
-  for (const auto& entry : loaded.diagram.blocks()) {
+  for (const auto& entry : file.diagram.blocks()) {
     if (!entry.subsystem) continue;
     const std::vector<bool> inside = FeedbackWires(*entry.subsystem);
     EXPECT_EQ(std::count(inside.begin(), inside.end(), true), 0) << entry.name;

@@ -15,8 +15,8 @@ class CompileLoadedTest : public testing::Test {
     const std::string path = files_.Write("d.xml", text);
     return FailsAt(
         [&] {
-          LoadedDiagram loaded = Load(path);
-          CompileLoaded(loaded);
+          LoadedFile file = Load(path);
+          CompileLoaded(std::move(file.diagram), file.loaded);
         },
         path + ":" + line_column, fragments);
   }
@@ -118,7 +118,7 @@ TEST_F(CompileLoadedTest, LoggedSignalThatDoesNotExist) {
                              {"<signal port=\"i.z\">: block 'i' has no output 'z'"}));
   EXPECT_TRUE(CompileFailsAt(body + "    <signal port=\"fan.y\" element=\"3\"/>\n  </log>\n"
                                     "</diagram>",
-                             "12:5", {"element 3 is past the signal's width 3"}));
+                             "12:5", {"element 3 of 'fan.y' is past the signal's width 3"}));
 }
 
 TEST_F(CompileLoadedTest, WellFormedDiagramCompiles) {
@@ -133,8 +133,8 @@ TEST_F(CompileLoadedTest, WellFormedDiagramCompiles) {
   </connections>
   <log><signal port="i.y"/></log>
 </diagram>)");
-  LoadedDiagram loaded = Load(path);
-  const CompiledModel model = CompileLoaded(loaded);
+  LoadedFile file = Load(path);
+  const CompiledModel model = CompileLoaded(std::move(file.diagram), file.loaded);
   EXPECT_EQ(model.num_blocks(), 2);
   EXPECT_EQ(model.continuous_initial_state(), std::vector<double>{1});
 }

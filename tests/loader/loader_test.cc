@@ -47,7 +47,7 @@ const char* const kDiagram = R"(<diagram name="motor_speed">
 
 TEST(LoaderTest, EvaluatesParametersInOrder) {
   TestFiles files;
-  const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram));
+  const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram)).loaded;
   EXPECT_EQ(loaded.name, "motor_speed");
   ASSERT_EQ(loaded.parameters.size(), 3u);
   EXPECT_EQ(loaded.parameters[0].name, "omega0");
@@ -60,7 +60,7 @@ TEST(LoaderTest, EvaluatesParametersInOrder) {
 
 TEST(LoaderTest, ConvertsBlockParametersByTheirDeclaredKind) {
   TestFiles files;
-  const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram));
+  const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram)).loaded;
   EXPECT_EQ(Instance(loaded, "g").parameters.GetNumber("k"), 100);  // "a - b" is one number
   EXPECT_EQ(Instance(loaded, "p").parameters.GetVector("c"),
             (std::vector<double>{105, 3675, 42875}));
@@ -70,7 +70,8 @@ TEST(LoaderTest, ConvertsBlockParametersByTheirDeclaredKind) {
   EXPECT_EQ(Instance(loaded, "i").type, "Integrator");
   EXPECT_EQ(Instance(loaded, "p").origin.where, files.dir() + "/d.xml:11:5");
   // The blocks are built from those values.
-  const Diagram::BlockEntry& gain = loaded.diagram.blocks()[0];
+  const LoadedFile file = Load(files.Write("d.xml", kDiagram));
+  const Diagram::BlockEntry& gain = file.diagram.blocks()[0];
   EXPECT_EQ(gain.name, "g");
   EXPECT_EQ(dynamic_cast<const TestGain&>(*gain.block).k(), 100);
   EXPECT_EQ(gain.origin.where, files.dir() + "/d.xml:10:5");
@@ -78,8 +79,8 @@ TEST(LoaderTest, ConvertsBlockParametersByTheirDeclaredKind) {
 
 TEST(LoaderTest, KeepsConnectionsWithTheirOrigins) {
   TestFiles files;
-  const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram));
-  const auto& connections = loaded.diagram.connections();
+  const LoadedFile file = Load(files.Write("d.xml", kDiagram));
+  const auto& connections = file.diagram.connections();
   ASSERT_EQ(connections.size(), 6u);
   EXPECT_EQ(connections[1].from, "g.y");
   EXPECT_EQ(connections[1].to, "s.u1");
@@ -88,7 +89,7 @@ TEST(LoaderTest, KeepsConnectionsWithTheirOrigins) {
 
 TEST(LoaderTest, MapsSimulationSettings) {
   TestFiles files;
-  const SimulatorConfig config = Load(files.Write("d.xml", kDiagram)).config;
+  const SimulatorConfig config = Load(files.Write("d.xml", kDiagram)).loaded.config;
   EXPECT_EQ(config.solver, "dopri5");
   EXPECT_EQ(config.start, 0.5);
   EXPECT_EQ(config.stop, 10);
@@ -102,7 +103,7 @@ TEST(LoaderTest, MapsSimulationSettings) {
 
 TEST(LoaderTest, SimulationDefaultsWithoutTheElement) {
   TestFiles files;
-  const LoadedDiagram loaded = Load(files.Write("d.xml", "<diagram/>"));
+  const LoadedDiagram loaded = Load(files.Write("d.xml", "<diagram/>")).loaded;
   const SimulatorConfig defaults;
   EXPECT_EQ(loaded.config.solver, defaults.solver);
   EXPECT_EQ(loaded.config.stop, defaults.stop);
@@ -112,7 +113,7 @@ TEST(LoaderTest, SimulationDefaultsWithoutTheElement) {
 
 TEST(LoaderTest, CollectsLogRequests) {
   TestFiles files;
-  const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram));
+  const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram)).loaded;
   ASSERT_EQ(loaded.logs.size(), 2u);
   EXPECT_EQ(loaded.logs[0].port, "i.y");
   EXPECT_EQ(loaded.logs[0].element, -1);
@@ -127,7 +128,7 @@ TEST(LoaderTest, OverridesReplaceParametersBeforeEvaluation) {
   TestFiles files;
   LoadOptions options;
   options.overrides = {{"omega0", "50"}, {"T_end", "beta1/10"}};
-  const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram), options);
+  const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram), options).loaded;
   EXPECT_EQ(loaded.parameters[0].value, 50);
   EXPECT_EQ(loaded.parameters[0].expression, "50");
   EXPECT_EQ(loaded.parameters[1].value, 150);  // beta1 = 3*omega0 sees the new omega0
@@ -139,7 +140,7 @@ TEST(LoaderTest, LastOverrideOfANameWins) {
   TestFiles files;
   LoadOptions options;
   options.overrides = {{"omega0", "50"}, {"omega0", "40"}};
-  EXPECT_EQ(Load(files.Write("d.xml", kDiagram), options).parameters[0].value, 40);
+  EXPECT_EQ(Load(files.Write("d.xml", kDiagram), options).loaded.parameters[0].value, 40);
 }
 
 }  // namespace

@@ -29,7 +29,7 @@ std::string SourceDir() {
   return dir ? dir : std::filesystem::current_path().string();
 }
 
-LoadedDiagram Load(const std::string& path, const LoadOptions& options) {
+LoadedFile Load(const std::string& path, const LoadOptions& options) {
   return LoadDiagram(path, TestRegistry(), options);
 }
 

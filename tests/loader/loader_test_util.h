@@ -28,7 +28,7 @@ class TestFiles {
 std::string SourceDir();
 
 // Loads `path` with the test registry.
-LoadedDiagram Load(const std::string& path, const LoadOptions& options = {});
+LoadedFile Load(const std::string& path, const LoadOptions& options = {});
 
 // Passes when `action` throws a blocksim::Error whose origin is exactly `origin` and whose
 // message contains every fragment.

@@ -33,14 +33,15 @@ const std::string kModelPath = "tests/loader/data/models/first_order.xml";
 const std::string kDiagramPath = "tests/loader/data/diagrams/cascade_step.xml";
 
 TEST(ModelTest, ModelBlocksBecomeNestedSubsystems) {
-  const LoadedDiagram loaded = Load(SourceDir() + "/" + kDiagramPath);
+  const LoadedDiagram loaded = Load(SourceDir() + "/" + kDiagramPath).loaded;
   std::vector<std::string> names;
   for (const BlockInstance& instance : loaded.blocks) names.push_back(instance.full_name);
   EXPECT_EQ(names, (std::vector<std::string>{
                        "src", "plant/stage1/in", "plant/stage1/fb", "plant/stage1/err",
                        "plant/stage1/x", "plant/stage2/in", "plant/stage2/fb", "plant/stage2/err",
                        "plant/stage2/x", "shape", "fan"}));
-  const Diagram& plant = Subsystem(loaded.diagram, "plant");
+  const LoadedFile file = Load(SourceDir() + "/" + kDiagramPath);
+  const Diagram& plant = Subsystem(file.diagram, "plant");
   EXPECT_EQ(plant.name(), "cascade");
   const Diagram& stage2 = Subsystem(plant, "stage2");
   EXPECT_EQ(stage2.name(), "first_order");
@@ -54,7 +55,7 @@ TEST(ModelTest, ModelBlocksBecomeNestedSubsystems) {
 }
 
 TEST(ModelTest, ParametersFlowThroughOverridesAndDefaults) {
-  const LoadedDiagram loaded = Load(SourceDir() + "/" + kDiagramPath);
+  const LoadedDiagram loaded = Load(SourceDir() + "/" + kDiagramPath).loaded;
   // tau1 = tau = 0.5 (override, evaluated in the diagram); tau2 = tau1/2 = 0.25 (default,
   // evaluated in the model); stage1 keeps k = 1, stage2 gets k = 2.
   EXPECT_EQ(Number(loaded, "plant/stage1/in", "k"), 1 / 0.5);
@@ -87,7 +88,7 @@ TEST(ModelTest, OverridesAreEvaluatedInTheInstantiatingFile) {
     <block name="m3" type="model" src="m.xml"/>
   </blocks>
 </diagram>)");
-  const LoadedDiagram loaded = Load(diagram);
+  const LoadedDiagram loaded = Load(diagram).loaded;
   EXPECT_EQ(Number(loaded, "m1/g", "k"), 2 * (4 + 1));  // b's default sees the override of a
   EXPECT_EQ(Number(loaded, "m2/g", "k"), 4);
   EXPECT_EQ(Number(loaded, "m3/g", "k"), 2);
@@ -162,7 +163,7 @@ TEST(ModelTest, PathsAreRelativeToTheFileThatNamesTheModel) {
   const std::string diagram = files.Write("runs/d.xml", R"(<diagram><blocks>
     <block name="mid" type="model" src="../lib/mid.xml"/>
   </blocks></diagram>)");
-  const LoadedDiagram loaded = Load(diagram);
+  const LoadedDiagram loaded = Load(diagram).loaded;
   ASSERT_EQ(loaded.blocks.size(), 1u);
   EXPECT_EQ(loaded.blocks[0].full_name, "mid/leaf/g");
   EXPECT_EQ(loaded.blocks[0].origin.where, files.dir() + "/lib/inner/leaf.xml:2:5");
@@ -249,7 +250,7 @@ TEST(ModelTest, OneModelFileServesInstancesWithDifferentParameters) {
   <block name="one" type="model" src="m.xml" k="1"/>
   <block name="two" type="model" src="./m.xml" k="2"/>
 </blocks></diagram>)");
-  const LoadedDiagram loaded = Load(diagram);
+  const LoadedDiagram loaded = Load(diagram).loaded;
   EXPECT_EQ(Number(loaded, "one/g", "k"), 1);
   EXPECT_EQ(Number(loaded, "two/g", "k"), 2);
 }
@@ -272,6 +273,50 @@ TEST(ModelTest, BareNamesAreForModelsOnly) {
 </diagram>)");
   EXPECT_TRUE(FailsAt([&] { Load(diagram); }, diagram + ":4:5",
                       {"bad port reference 'u': expected 'block.port'"}));
+}
+
+// In cascade_step.xml: plant (cascade, tau1 = tau = 0.5) holds stage1 (tau = tau1) and stage2
+// (tau = tau1 / 2, k = 2), each a first_order lag whose gain "in" has k = k / tau.
+LoadedDiagram LoadCascade(std::vector<std::pair<std::string, std::string>> overrides) {
+  LoadOptions options;
+  options.overrides = std::move(overrides);
+  return Load(SourceDir() + "/" + kDiagramPath, options).loaded;
+}
+
+TEST(ModelTest, AnOverrideReachesAModelInstanceParameter) {
+  // plant.tau1 = 2: stage1's tau is 2 and stage2's tau1 / 2 = 1, so their gains are 1/2 and 2/1.
+  const LoadedDiagram loaded = LoadCascade({{"plant.tau1", "2"}});
+  EXPECT_EQ(Number(loaded, "plant/stage1/in", "k"), 0.5);
+  EXPECT_EQ(Number(loaded, "plant/stage2/in", "k"), 2.0);
+}
+
+TEST(ModelTest, AnOverrideReachesANestedInstanceAndALeafBlock) {
+  // plant/stage2.k = 4 with stage2's tau = 0.25: its input gain is 4 / 0.25 = 16; the leaf
+  // override replaces the x0 attribute of plant/stage1/x.
+  const LoadedDiagram loaded =
+      LoadCascade({{"plant/stage2.k", "4"}, {"plant/stage1/x.x0", "0.75"}});
+  EXPECT_EQ(Number(loaded, "plant/stage2/in", "k"), 16.0);
+  EXPECT_EQ(Number(loaded, "plant/stage1/in", "k"), 2.0);  // untouched: 1 / 0.5
+  EXPECT_EQ(FindInstance(loaded, "plant/stage1/x")->parameters.GetVector("x0"),
+            std::vector<double>{0.75});
+}
+
+TEST(ModelTest, AnInstanceOverrideIsEvaluatedWhereTheInstanceIsWritten) {
+  // "plant.tau1" is written in the diagram, so its value may use the diagram's parameters.
+  const LoadedDiagram loaded = LoadCascade({{"plant.tau1", "4*tau"}});  // 4 * 0.5 = 2
+  EXPECT_EQ(Number(loaded, "plant/stage1/in", "k"), 0.5);
+}
+
+TEST(ModelTest, AnOverrideThatNamesNothingSaysWhatExists) {
+  EXPECT_TRUE(FailsAt([] { LoadCascade({{"plant/stage9.k", "1"}}); },
+                      SourceDir() + "/" + kDiagramPath + ":4:1",
+                      {"--set plant/stage9.k=1", "no block 'plant/stage9'", "plant/stage1/x"}));
+  EXPECT_TRUE(FailsAt([] { LoadCascade({{"plant.nothing", "1"}}); },
+                      SourceDir() + "/" + kDiagramPath + ":12:5",
+                      {"model 'cascade'", "has no parameter 'nothing'", "tau1, tau2"}));
+  EXPECT_TRUE(FailsAt([] { LoadCascade({{"plant/stage1/x.nothing", "1"}}); },
+                      SourceDir() + "/" + kModelPath + ":16:5",
+                      {"block 'plant/stage1/x'", "has no parameter 'nothing'"}));
 }
 
 }  // namespace

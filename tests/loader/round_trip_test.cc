@@ -105,13 +105,12 @@ void ExpectSameTree(const Diagram& loaded, const Diagram& built) {
 std::string DataDiagram() { return SourceDir() + "/tests/loader/data/diagrams/cascade_step.xml"; }
 
 TEST(RoundTripTest, SameDiagramTree) {
-  const LoadedDiagram loaded = Load(DataDiagram());
-  ExpectSameTree(loaded.diagram, CascadeStep());
+  ExpectSameTree(Load(DataDiagram()).diagram, CascadeStep());
 }
 
 TEST(RoundTripTest, SameCompiledModel) {
-  LoadedDiagram loaded = Load(DataDiagram());
-  const CompiledModel from_file = CompileLoaded(loaded);
+  LoadedFile file = Load(DataDiagram());
+  const CompiledModel from_file = CompileLoaded(std::move(file.diagram), file.loaded);
   const CompiledModel from_code = CompiledModel::Compile(CascadeStep());
   ASSERT_EQ(from_file.num_blocks(), from_code.num_blocks());
   for (int i = 0; i < from_file.num_blocks(); ++i) {
@@ -126,8 +125,9 @@ TEST(RoundTripTest, SameCompiledModel) {
 }
 
 TEST(RoundTripTest, SameSimulatedSignals) {
-  LoadedDiagram loaded = Load(DataDiagram());
-  CompiledModel from_file = CompileLoaded(loaded);
+  LoadedFile file = Load(DataDiagram());
+  const LoadedDiagram& loaded = file.loaded;
+  CompiledModel from_file = CompileLoaded(std::move(file.diagram), loaded);
   CompiledModel from_code = CompiledModel::Compile(CascadeStep());
   Simulator file_run(from_file, loaded.config, loaded.logs);
   Simulator code_run(from_code, loaded.config, loaded.logs);

@@ -69,8 +69,8 @@ TEST(SchemaTest, ShippedDiagramsAndModelsValidate) {
 TEST(SchemaTest, ShippedDiagramsLoadAndCompileWithTheStandardBlocks) {
   for (const std::string& file : XmlFilesUnder("diagrams")) {
     try {
-      LoadedDiagram loaded = LoadDiagram(file, StandardBlocks());
-      CompileLoaded(loaded);
+      LoadedFile loaded_file = LoadDiagram(file, StandardBlocks());
+      CompileLoaded(std::move(loaded_file.diagram), loaded_file.loaded);
     } catch (const Error& e) {
       ADD_FAILURE() << e.what();
     }

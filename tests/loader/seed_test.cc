@@ -48,7 +48,8 @@ class DiagramSeedTest : public testing::Test {
 };
 
 TEST_F(DiagramSeedTest, UnsetSeedsComeFromTheRunSeedAndTheFullName) {
-  const LoadedDiagram loaded = Load(Write("<simulation seed=\"7\"/>"));
+  const LoadedFile file = Load(Write("<simulation seed=\"7\"/>"));
+  const LoadedDiagram& loaded = file.loaded;
   EXPECT_EQ(loaded.seed, 7u);
   // Each seed parameter is named by its block's full name and its own name.
   EXPECT_EQ(SeedOf(loaded, "n1"), DeriveBlockSeed(7, "n1.seed"));
@@ -56,7 +57,7 @@ TEST_F(DiagramSeedTest, UnsetSeedsComeFromTheRunSeedAndTheFullName) {
   EXPECT_NE(SeedOf(loaded, "n1"), SeedOf(loaded, "n2"));
   EXPECT_EQ(SeedOf(loaded, "fixed"), 5u);  // a seed the diagram sets is kept
   // The block itself receives the seed.
-  for (const Diagram::BlockEntry& entry : loaded.diagram.blocks()) {
+  for (const Diagram::BlockEntry& entry : file.diagram.blocks()) {
     if (entry.name == "n2") {
       EXPECT_EQ(dynamic_cast<const TestNoise&>(*entry.block).seed(), SeedOf(loaded, "n2"));
     }
@@ -65,8 +66,8 @@ TEST_F(DiagramSeedTest, UnsetSeedsComeFromTheRunSeedAndTheFullName) {
 
 TEST_F(DiagramSeedTest, SameRunSeedSameSeeds) {
   const std::string path = Write("<simulation seed=\"7\"/>");
-  const LoadedDiagram first = Load(path);
-  const LoadedDiagram second = Load(path);
+  const LoadedDiagram first = Load(path).loaded;
+  const LoadedDiagram second = Load(path).loaded;
   for (const std::string name : {"n1", "n2", "m/n"}) {
     EXPECT_EQ(SeedOf(first, name), SeedOf(second, name));
   }
@@ -76,14 +77,14 @@ TEST_F(DiagramSeedTest, OptionSeedOverridesTheDiagramsAndChangesTheBlocks) {
   const std::string path = Write("<simulation seed=\"7\"/>");
   LoadOptions options;
   options.seed = 8;
-  const LoadedDiagram loaded = Load(path, options);
+  const LoadedDiagram loaded = Load(path, options).loaded;
   EXPECT_EQ(loaded.seed, 8u);
   EXPECT_EQ(SeedOf(loaded, "n1"), DeriveBlockSeed(8, "n1.seed"));
-  EXPECT_NE(SeedOf(loaded, "n1"), SeedOf(Load(path), "n1"));
+  EXPECT_NE(SeedOf(loaded, "n1"), SeedOf(Load(path).loaded, "n1"));
 }
 
 TEST_F(DiagramSeedTest, RunSeedDefaultsToOne) {
-  const LoadedDiagram loaded = Load(Write(""));
+  const LoadedDiagram loaded = Load(Write("")).loaded;
   EXPECT_EQ(loaded.seed, 1u);
   EXPECT_EQ(SeedOf(loaded, "n1"), DeriveBlockSeed(1, "n1.seed"));
 }
@@ -91,13 +92,14 @@ TEST_F(DiagramSeedTest, RunSeedDefaultsToOne) {
 TEST_F(DiagramSeedTest, SeedsAreExactOverTheWholeRange) {
   // 2^64 - 1 and 2^53 + 1 are no doubles; a seed written in the diagram reaches the block as the
   // 64-bit word it is.
-  const LoadedDiagram loaded = Load(files_.Write("d.xml", R"(<diagram><blocks>
+  const LoadedFile file = Load(files_.Write("d.xml", R"(<diagram><blocks>
   <block name="top" type="Noise" seed="18446744073709551615"/>
   <block name="odd" type="Noise" seed="9007199254740993"/>
 </blocks></diagram>)"));
+  const LoadedDiagram& loaded = file.loaded;
   EXPECT_EQ(SeedOf(loaded, "top"), 18446744073709551615ull);
   EXPECT_EQ(SeedOf(loaded, "odd"), 9007199254740993ull);
-  for (const Diagram::BlockEntry& entry : loaded.diagram.blocks()) {
+  for (const Diagram::BlockEntry& entry : file.diagram.blocks()) {
     EXPECT_EQ(dynamic_cast<const TestNoise&>(*entry.block).seed(), SeedOf(loaded, entry.name));
   }
 }

@@ -15,12 +15,11 @@ namespace {
 
 TEST(PaperAllocations, NoneDuringTheNoisyDisturbanceRun) {
   const char* root = std::getenv("BLOCKSIM_SOURCE_DIR");
-  LoadedDiagram loaded =
-      LoadDiagram(std::string(root ? root : ".") + "/diagrams/paper/fig5_noise.xml",
+  LoadedFile file = LoadDiagram(std::string(root ? root : ".") + "/diagrams/paper/fig5_noise.xml",
                   StandardBlocks());
-  loaded.config.stop = 6.0;  // past the load step at 5 s
-  CompiledModel model = CompileLoaded(loaded);
-  Simulator simulator(model, loaded.config, loaded.logs);
+  file.loaded.config.stop = 6.0;  // past the load step at 5 s
+  CompiledModel model = CompileLoaded(std::move(file.diagram), file.loaded);
+  Simulator simulator(model, file.loaded.config, file.loaded.logs);
   const long before = testing::AllocationCount();
   const RunStats stats = simulator.Run();
   EXPECT_EQ(testing::AllocationCount() - before, 0);

@@ -18,10 +18,10 @@ std::string DiagramPath(const std::string& name) {
 }
 
 PaperRun Run(const std::string& name, std::optional<double> step = std::nullopt) {
-  LoadedDiagram loaded = LoadDiagram(DiagramPath(name), StandardBlocks());
-  if (step) loaded.config.step = *step;
-  CompiledModel model = CompileLoaded(loaded);
-  Simulator simulator(model, loaded.config, loaded.logs);
+  LoadedFile file = LoadDiagram(DiagramPath(name), StandardBlocks());
+  if (step) file.loaded.config.step = *step;
+  CompiledModel model = CompileLoaded(std::move(file.diagram), file.loaded);
+  Simulator simulator(model, file.loaded.config, file.loaded.logs);
   simulator.Run();
   PaperRun run;
   run.log = simulator.log();
