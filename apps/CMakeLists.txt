@@ -25,6 +25,7 @@ add_library(blocksim_app STATIC
   progress_bar.cc
   report_command.cc
   run_command.cc
+  study_runner.cc
   validate_command.cc)
 target_include_directories(blocksim_app PUBLIC
   ${PROJECT_SOURCE_DIR}

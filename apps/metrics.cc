@@ -31,27 +31,16 @@ Json RunFacts(const Simulator& simulator, const RunOutcome& outcome) {
   return run;
 }
 
-// Keyed by block; a block with several index outputs has an object of port -> value.
 Json Indices(const CompiledModel& model, const Simulator& simulator) {
   Json indices = Json::object();
-  for (const auto& [leaf, port] : model.PerformanceIndexOutputs()) {
-    const SignalSlot slot = model.SlotOf(leaf, port);
-    const Json value = slot.width == 1 ? Json(simulator.SignalValue(slot)) : [&] {
-      Json elements = Json::array();
-      for (int e = 0; e < slot.width; ++e) elements.push_back(simulator.SignalValue(slot, e));
-      return elements;
-    }();
-    Json& entry = indices[model.block_name(leaf)];
-    int index_outputs = 0;
-    const Block& block = model.block(leaf);
-    for (int p = 0; p < block.num_outputs(); ++p) {
-      index_outputs += block.output_port(p).role == OutputRole::kPerformanceIndex;
+  for (const CompiledModel::NamedIndex& index : model.PerformanceIndices()) {
+    if (index.slot.width == 1) {
+      indices[index.name] = simulator.SignalValue(index.slot);
+      continue;
     }
-    if (index_outputs == 1) {
-      entry = value;
-    } else {
-      entry[block.output_port(port).name] = value;
-    }
+    Json elements = Json::array();
+    for (int e = 0; e < index.slot.width; ++e) elements.push_back(simulator.SignalValue(index.slot, e));
+    indices[index.name] = std::move(elements);
   }
   return indices;
 }

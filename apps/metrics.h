@@ -3,8 +3,8 @@
 //   diagram, file, blocksim_version, seed,
 //   run      {solver, start, stop, step, [rtol, atol,] end_time, steps, rejected_steps, events,
 //             derivative_evaluations, wall_seconds}
-//   indices  {block full name: final value} of every output declared a performance index
-//            (an object of port -> value when a block has several, an array for a vector),
+//   indices  {name: final value} of every output declared a performance index, named as
+//            CompiledModel::PerformanceIndices names them (an array for a vector),
 //   signals  {column: {min, min_time, max, max_time, final}} for every logged column,
 //   error, error_time   only when the run failed part-way.
 // A failed run reports the counts up to the failure.

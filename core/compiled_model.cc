@@ -83,16 +83,20 @@ SignalSlot CompiledModel::FindSignal(const std::string& reference, int element) 
                              "full name such as 'ctrl/eso.xhat')");
 }
 
-std::vector<std::pair<int, int>> CompiledModel::PerformanceIndexOutputs() const {
-  std::vector<std::pair<int, int>> outputs;
+std::vector<CompiledModel::NamedIndex> CompiledModel::PerformanceIndices() const {
+  std::vector<NamedIndex> indices;
   for (int leaf = 0; leaf < num_blocks(); ++leaf) {
-    for (int port = 0; port < leaves_[leaf].block->num_outputs(); ++port) {
-      if (leaves_[leaf].block->output_port(port).role == OutputRole::kPerformanceIndex) {
-        outputs.emplace_back(leaf, port);
-      }
+    const Block& block = *leaves_[leaf].block;
+    std::vector<int> ports;
+    for (int port = 0; port < block.num_outputs(); ++port) {
+      if (block.output_port(port).role == OutputRole::kPerformanceIndex) ports.push_back(port);
+    }
+    for (int port : ports) {
+      const SignalSlot slot = SlotOf(leaf, port);
+      indices.push_back({ports.size() == 1 ? leaves_[leaf].name : slot.name, slot});
     }
   }
-  return outputs;
+  return indices;
 }
 
 std::string CompiledModel::DescribeContinuousState(int index) const {

@@ -66,9 +66,13 @@ class CompiledModel {
   SignalSlot FindSignal(const std::string& reference, int element = -1) const;
   // The slot of output `port` of leaf `leaf`.
   SignalSlot SlotOf(int leaf, int port) const;
-  // Every output declared a performance index (OutputRole::kPerformanceIndex), as (leaf, port),
-  // in leaf order.
-  std::vector<std::pair<int, int>> PerformanceIndexOutputs() const;
+  // Every output declared a performance index (OutputRole::kPerformanceIndex), in leaf order,
+  // named by its block ("itae"), or by block and port ("meter.E") when a block has several.
+  struct NamedIndex {
+    std::string name;
+    SignalSlot slot;
+  };
+  std::vector<NamedIndex> PerformanceIndices() const;
 
   // "block 'ctrl/eso' state 'xhat2'" for continuous state element `index`; likewise signals.
   std::string DescribeContinuousState(int index) const;

@@ -15,8 +15,8 @@
 //
 // A field's kind follows its member's type: double (number), int (integer), std::vector<double>
 // (vector), std::string (text), std::uint64_t (seed). Numbers and vectors are finite and integers
-// non-negative unless the field says otherwise; integers and seeds are structural (a change needs a new compile: widths,
-// orders), everything else is tunable.
+// non-negative unless the field says otherwise; integers are structural (a change needs a new
+// compile: widths, orders), everything else is tunable.
 
 #include <cmath>
 #include <cstdint>
@@ -45,8 +45,7 @@ class ParameterField {
     spec_.unit = std::move(unit);
     spec_.help = std::move(help);
     spec_.kind = KindOf<T>();
-    spec_.tunable = std::is_same_v<T, double> || std::is_same_v<T, std::vector<double>> ||
-                    std::is_same_v<T, std::string>;
+    spec_.tunable = !std::is_same_v<T, int>;
     if constexpr (std::is_same_v<T, int>) rule_ = AtLeast(0);
     if constexpr (std::is_same_v<T, double> || std::is_same_v<T, std::vector<double>>) {
       rule_ = Finite();

@@ -13,12 +13,10 @@ const ParameterTable<IndexWindow>& Table() {
 }  // namespace
 
 Iae::Iae(const IndexWindow& window)
-    : PerformanceIndex(Table().block_type(), Table().Check(window)),
-      reference_(DeclareInput("r")),
-      output_(DeclareInput("y")) {}
+    : TrackingErrorIndex(Table().block_type(), Table().Check(window)) {}
 
 double Iae::Integrand(const Context& context) const {
-  return std::abs(context.input_value(reference_) - context.input_value(output_));
+  return std::abs(Error(context));
 }
 
 BlockType Iae::Describe() {

@@ -13,16 +13,12 @@
 
 namespace blocksim {
 
-class Iae final : public PerformanceIndex {
+class Iae final : public TrackingErrorIndex {
  public:
   explicit Iae(const IndexWindow& window = {});
   static BlockType Describe();
 
   double Integrand(const Context& context) const override;
-
- private:
-  int reference_;
-  int output_;
 };
 
 }  // namespace blocksim

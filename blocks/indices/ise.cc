@@ -11,12 +11,10 @@ const ParameterTable<IndexWindow>& Table() {
 }  // namespace
 
 Ise::Ise(const IndexWindow& window)
-    : PerformanceIndex(Table().block_type(), Table().Check(window)),
-      reference_(DeclareInput("r")),
-      output_(DeclareInput("y")) {}
+    : TrackingErrorIndex(Table().block_type(), Table().Check(window)) {}
 
 double Ise::Integrand(const Context& context) const {
-  const double e = context.input_value(reference_) - context.input_value(output_);
+  const double e = Error(context);
   return e * e;
 }
 

@@ -11,16 +11,12 @@
 
 namespace blocksim {
 
-class Ise final : public PerformanceIndex {
+class Ise final : public TrackingErrorIndex {
  public:
   explicit Ise(const IndexWindow& window = {});
   static BlockType Describe();
 
   double Integrand(const Context& context) const override;
-
- private:
-  int reference_;
-  int output_;
 };
 
 }  // namespace blocksim

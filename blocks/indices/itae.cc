@@ -13,12 +13,10 @@ const ParameterTable<IndexWindow>& Table() {
 }  // namespace
 
 Itae::Itae(const IndexWindow& window)
-    : PerformanceIndex(Table().block_type(), Table().Check(window)),
-      reference_(DeclareInput("r")),
-      output_(DeclareInput("y")) {}
+    : TrackingErrorIndex(Table().block_type(), Table().Check(window)) {}
 
 double Itae::Integrand(const Context& context) const {
-  return context.time() * std::abs(context.input_value(reference_) - context.input_value(output_));
+  return context.time() * std::abs(Error(context));
 }
 
 BlockType Itae::Describe() {

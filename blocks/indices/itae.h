@@ -14,16 +14,12 @@
 
 namespace blocksim {
 
-class Itae final : public PerformanceIndex {
+class Itae final : public TrackingErrorIndex {
  public:
   explicit Itae(const IndexWindow& window = {});
   static BlockType Describe();
 
   double Integrand(const Context& context) const override;
-
- private:
-  int reference_;
-  int output_;
 };
 
 }  // namespace blocksim

@@ -39,4 +39,7 @@ double PerformanceIndex::NextTimeEvent(double time) const {
   return kNever;
 }
 
+TrackingErrorIndex::TrackingErrorIndex(const std::string& type, const IndexWindow& window)
+    : PerformanceIndex(type, window), reference_(DeclareInput("r")), output_(DeclareInput("y")) {}
+
 }  // namespace blocksim

@@ -52,4 +52,19 @@ class PerformanceIndex : public Block {
   bool has_stop_;
 };
 
+// The indices of a tracking error e = r - y (IAE, ISE, ITAE): inputs r (reference) and y
+// (output).
+class TrackingErrorIndex : public PerformanceIndex {
+ protected:
+  TrackingErrorIndex(const std::string& type, const IndexWindow& window);
+
+  double Error(const Context& context) const {
+    return context.input_value(reference_) - context.input_value(output_);
+  }
+
+ private:
+  int reference_;
+  int output_;
+};
+
 }  // namespace blocksim

@@ -13,6 +13,7 @@ blocksim_test(NAME cli_tests
     plot_test.cc
     progress_bar_test.cc
     run_test.cc
-  DEPS blocksim_app PNG::PNG)
+    study_runner_test.cc
+  DEPS blocksim_app PNG::PNG Threads::Threads)
 target_compile_definitions(cli_tests PRIVATE BLOCKSIM_EXE="$<TARGET_FILE:blocksim>")
 add_dependencies(cli_tests blocksim)

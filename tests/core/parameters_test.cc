@@ -77,7 +77,7 @@ TEST(ParameterTable, SpecsComeFromTheTableAndTheStructsDefaults) {
   EXPECT_EQ(std::get<std::vector<double>>(*specs[2].default_value), (std::vector<double>{1, 2}));
   EXPECT_EQ(specs[3].rule, "must be one of \"fast\", \"slow\"");
   EXPECT_EQ(specs[4].kind, ParameterKind::kSeed);
-  EXPECT_FALSE(specs[4].tunable);
+  EXPECT_TRUE(specs[4].tunable);  // a noise study changes seeds only
 }
 
 TEST(ParameterTable, ReadsEveryKindAndWritesThemBack) {

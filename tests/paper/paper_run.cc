@@ -25,8 +25,8 @@ PaperRun Run(const std::string& name, std::optional<double> step = std::nullopt)
   simulator.Run();
   PaperRun run;
   run.log = simulator.log();
-  for (const auto& [leaf, port] : model.PerformanceIndexOutputs()) {
-    run.indices[model.block_name(leaf)] = simulator.SignalValue(model.SlotOf(leaf, port));
+  for (const CompiledModel::NamedIndex& index : model.PerformanceIndices()) {
+    run.indices[index.name] = simulator.SignalValue(index.slot);
   }
   return run;
 }
