@@ -25,12 +25,6 @@ std::string WholeNumber(double value) {
   return std::string(text, end);
 }
 
-const ParameterSpec* FindSpec(const BlockType& type, const std::string& name) {
-  const auto spec = std::find_if(type.parameters.begin(), type.parameters.end(),
-                                 [&](const ParameterSpec& s) { return s.name == name; });
-  return spec == type.parameters.end() ? nullptr : &*spec;
-}
-
 }  // namespace
 
 std::string ShortValue(const ParameterValue& value, ParameterKind kind) {
@@ -52,7 +46,7 @@ std::vector<std::string> KeyParameters(const Parameters& given, const BlockType&
   std::vector<std::string> lines;
   int left_out = 0;
   for (const auto& [name, value] : given.entries()) {
-    const ParameterSpec* spec = FindSpec(type, name);
+    const ParameterSpec* spec = type.FindParameter(name);
     if (spec && spec->default_value == value) continue;
     if (static_cast<int>(lines.size()) == limit) {
       ++left_out;

@@ -91,15 +91,10 @@ std::string BlockRegistry::ClosestName(const std::string& name) const {
 
 Parameters BlockRegistry::Complete(const BlockType& type, const Parameters& given) {
   for (const auto& [name, value] : given.entries()) {
-    const auto spec = std::find_if(type.parameters.begin(), type.parameters.end(),
-                                   [&](const ParameterSpec& s) { return s.name == name; });
-    if (spec == type.parameters.end()) {
-      throw ParameterError(name, type.name + " has no parameter '" + name + "' (its parameters: " +
-                                     JoinNames(type.parameters, &ParameterSpec::name) + ")");
-    }
-    if (!FitsKind(value, spec->kind)) {
+    const ParameterSpec& spec = type.Parameter(name);
+    if (!FitsKind(value, spec.kind)) {
       throw ParameterError(name, "parameter '" + name + "' of " + type.name + " must be a " +
-                                     ToString(spec->kind) + ", got " + ToString(value));
+                                     ToString(spec.kind) + ", got " + ToString(value));
     }
   }
   Parameters complete;
@@ -126,13 +121,16 @@ std::unique_ptr<Block> BlockRegistry::Make(const std::string& type_name,
   return MakeWithRecipe(type_name, given).block;
 }
 
+const BlockType& BlockRegistry::Type(const std::string& name) const {
+  if (const BlockType* type = Find(name)) return *type;
+  const std::string closest = ClosestName(name);
+  throw CompileError({}, "unknown block type '" + name + "'" +
+                             (closest.empty() ? "" : " (did you mean '" + closest + "'?)"));
+}
+
 BlockRegistry::Made BlockRegistry::MakeWithRecipe(const std::string& type_name,
                                                   const Parameters& given) const {
-  std::shared_ptr<const BlockType> type = Share(type_name);
-  if (!type) {
-    throw CompileError({}, "unknown block type '" + type_name + "' (did you mean '" +
-                               ClosestName(type_name) + "'?)");
-  }
+  std::shared_ptr<const BlockType> type = Share(Type(type_name).name);
   Parameters complete = Complete(*type, given);
   std::unique_ptr<Block> block = type->make(complete);
   return {std::move(block), {std::move(type), std::move(complete)}};

@@ -20,6 +20,8 @@ class BlockRegistry {
 
   // nullptr when no type has that name.
   const BlockType* Find(const std::string& name) const;
+  // The same; throws CompileError "unknown block type 'x' (did you mean 'y'?)".
+  const BlockType& Type(const std::string& name) const;
   // The same type, shared: a block's recipe keeps its type alive beyond the registry.
   std::shared_ptr<const BlockType> Share(const std::string& name) const;
   // Every type, sorted by category then name.

@@ -1,6 +1,23 @@
 #include "core/block_type.h"
 
+#include "core/base/errors.h"
+#include "core/base/join_names.h"
+
 namespace blocksim {
+
+const ParameterSpec* BlockType::FindParameter(const std::string& parameter) const {
+  for (const ParameterSpec& spec : parameters) {
+    if (spec.name == parameter) return &spec;
+  }
+  return nullptr;
+}
+
+const ParameterSpec& BlockType::Parameter(const std::string& parameter) const {
+  if (const ParameterSpec* spec = FindParameter(parameter)) return *spec;
+  throw ParameterError(parameter, name + " has no parameter '" + parameter +
+                                      "' (its parameters: " +
+                                      JoinNames(parameters, &ParameterSpec::name) + ")");
+}
 
 const char* ToString(BlockCategory category) {
   switch (category) {

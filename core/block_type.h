@@ -32,6 +32,11 @@ struct BlockType {
   // Values for the required parameters that make a working block: the docs show them and the
   // tests that run every registered type build it from them.
   Parameters example;
+
+  // The parameter's specification, or nullptr.
+  const ParameterSpec* FindParameter(const std::string& parameter) const;
+  // The same; throws ParameterError "<type> has no parameter 'x' (its parameters: ...)".
+  const ParameterSpec& Parameter(const std::string& parameter) const;
 };
 
 // The type of block `B`, which is constructed from the settings `table` reads.

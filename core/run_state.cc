@@ -94,12 +94,11 @@ void RunState::SetParameter(const std::string& block, const std::string& paramet
                                         "cannot change from run to run");
   }
   const BlockType& type = *recipe->type;
-  const auto spec = std::find_if(type.parameters.begin(), type.parameters.end(),
-                                 [&](const ParameterSpec& s) { return s.name == parameter; });
-  if (spec == type.parameters.end()) {
-    throw ParameterError(parameter, where + ": " + type.name + " has no parameter '" + parameter +
-                                        "' (its parameters: " +
-                                        JoinNames(type.parameters, &ParameterSpec::name) + ")");
+  const ParameterSpec* spec = nullptr;
+  try {
+    spec = &type.Parameter(parameter);
+  } catch (const ParameterError& e) {
+    throw ParameterError(parameter, where + ": " + e.message());
   }
   if (!spec->tunable) {
     throw ParameterError(parameter, where + ": parameter '" + parameter + "' of " + type.name +

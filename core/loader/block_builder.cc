@@ -8,12 +8,6 @@
 namespace blocksim {
 namespace {
 
-const ParameterSpec* FindSpec(const BlockType& type, const std::string& name) {
-  const auto spec = std::find_if(type.parameters.begin(), type.parameters.end(),
-                                 [&](const ParameterSpec& s) { return s.name == name; });
-  return spec == type.parameters.end() ? nullptr : &*spec;
-}
-
 ParameterValue Evaluate(const ParameterSpec& spec, const Argument& argument, const Scope& scope,
                         const Origin& origin, const std::string& what) {
   switch (spec.kind) {
@@ -38,24 +32,21 @@ ParameterValue Evaluate(const ParameterSpec& spec, const Argument& argument, con
 BuiltBlock BuildBlock(const BlockSpec& spec, const std::string& full_name, const Scope& scope,
                       const BlockRegistry& registry, std::uint64_t run_seed) {
   const std::string block = "block '" + full_name + "'";
-  const BlockType* type = registry.Find(spec.type);
-  if (!type) {
-    const std::string closest = registry.ClosestName(spec.type);
-    throw Error(spec.origin, block + ": unknown block type '" + spec.type + "'" +
-                                 (closest.empty() ? "" : " (did you mean '" + closest + "'?)"));
-  }
+  // The registry's and the type's errors, at the block's element.
+  const BlockType* type = nullptr;
   Parameters given;
-  for (const Argument& argument : spec.arguments) {
-    const ParameterSpec* parameter = FindSpec(*type, argument.name);
-    if (!parameter) {
-      throw ParameterError(
-          argument.name,
-          block + ": " + type->name + " has no parameter '" + argument.name +
-              "' (its parameters: " + JoinNames(type->parameters, &ParameterSpec::name) + ")",
-          spec.origin);
+  try {
+    type = &registry.Type(spec.type);
+    for (const Argument& argument : spec.arguments) {
+      given.Set(argument.name,
+                Evaluate(type->Parameter(argument.name), argument, scope, spec.origin,
+                         block + ": parameter '" + argument.name + "'"));
     }
-    given.Set(argument.name, Evaluate(*parameter, argument, scope, spec.origin,
-                                      block + ": parameter '" + argument.name + "'"));
+  } catch (const ParameterError& e) {
+    if (!e.origin().where.empty()) throw;
+    throw ParameterError(e.parameter(), block + ": " + e.message(), spec.origin);
+  } catch (const CompileError& e) {
+    throw Error(spec.origin, block + ": " + e.message());
   }
   for (const ParameterSpec& parameter : type->parameters) {
     if (parameter.kind == ParameterKind::kSeed && !given.Has(parameter.name)) {
