@@ -81,7 +81,8 @@ std::string BlockRegistry::ClosestName(const std::string& name) const {
 Parameters BlockRegistry::Complete(const BlockType& type, const Parameters& given) {
   for (const auto& [name, value] : given.entries()) {
     const auto spec = std::find_if(type.parameters.begin(), type.parameters.end(),
-                                   [&](const ParameterSpec& s) { return s.name == name; });
+                                   // clang 14 cannot capture a structured binding.
+                                   [&key = name](const ParameterSpec& s) { return s.name == key; });
     if (spec == type.parameters.end()) {
       throw ParameterError(name, type.name + " has no parameter '" + name + "' (its parameters: " +
                                      JoinNames(type.parameters, &ParameterSpec::name) + ")");
