@@ -13,9 +13,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(BLOCKSIM_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(BLOCKSIM_BUILD_TESTS "Build the tests" ON)
 option(BLOCKSIM_BUILD_BENCH "Build the benchmarks" ON)
+set(BLOCKSIM_SANITIZE "" CACHE STRING
+    "Sanitizers for every target, as for -fsanitize= (e.g. address,undefined); empty for none")
+option(BLOCKSIM_FUZZ "Build the libFuzzer targets of tests/fuzz (clang only)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(BlocksimTargets)
+blocksim_sanitizers("${BLOCKSIM_SANITIZE}" ${BLOCKSIM_FUZZ})
 
 # Every dependency is a Debian 12 package; nothing is downloaded.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)

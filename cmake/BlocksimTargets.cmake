@@ -1,3 +1,26 @@
+# blocksim_sanitizers(<list> <fuzz>): compiles and links every target defined after the call
+# (the whole project, when called before its add_subdirectory lines) with the sanitizers in
+# <list> ("address,undefined"). An undefined-behaviour report stops the program, so that no test
+# or fuzz run can pass with one. With <fuzz> on, every target also gets libFuzzer's coverage
+# instrumentation, and an empty <list> means address,undefined: the fuzzer only learns about the
+# code it calls from that code's instrumentation.
+function(blocksim_sanitizers sanitizers fuzz)
+  if(fuzz)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+      message(FATAL_ERROR "BLOCKSIM_FUZZ needs clang (libFuzzer): configure with CXX=clang++-14")
+    endif()
+    if(NOT sanitizers)
+      set(sanitizers "address,undefined")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link)
+  endif()
+  if(sanitizers)
+    add_compile_options(-fsanitize=${sanitizers} -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=${sanitizers})
+  endif()
+endfunction()
+
 # blocksim_library(NAME <name> SOURCES ... DEPS ...): a library target blocksim_<name> with the
 # alias blocksim::<name>, the repository root as include root ("core/block.h") in the build and
 # include/blocksim once installed, and the project's warning set.

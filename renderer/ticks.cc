@@ -43,8 +43,14 @@ TickSet ComputeTicks(double lo, double hi, int max_intervals) {
   if (!(std::isfinite(lo) && std::isfinite(hi) && lo < hi) || max_intervals < 1) {
     throw std::invalid_argument("ComputeTicks needs finite lo < hi and max_intervals >= 1");
   }
-  const double raw_step = (hi - lo) / max_intervals;
-  int exponent = static_cast<int>(std::floor(std::log10(raw_step)));
+  double raw_step = (hi - lo) / max_intervals;
+  // hi - lo overflows for limits such as -1e308 1e308; halved first, it cannot.
+  if (std::isinf(raw_step)) raw_step = (hi / 2 - lo / 2) / max_intervals * 2;
+  // Clamped to the exponents whose steps m * 10^e doubles hold: a raw step that underflows to 0
+  // (limits a few subnormals apart) takes the smallest, one that is still infinite (a single
+  // interval over more than the largest double) ends at 1e308 through the mantissa search.
+  const double log_step = raw_step > 0 ? std::floor(std::log10(raw_step)) : -307;
+  int exponent = static_cast<int>(std::clamp(log_step, -307.0, 307.0));
   double mantissa = 10;
   for (double m : {1.0, 2.0, 2.5, 5.0, 10.0}) {
     if (TimesPowerOfTen(m, exponent) >= raw_step * (1 - 1e-12)) {
@@ -69,13 +75,13 @@ TickSet ComputeTicks(double lo, double hi, int max_intervals) {
   }
 
   int shift = 0;  // labels show value / 10^shift
-  const double largest = std::max(std::abs(first_k), std::abs(last_k)) * ticks.step;
-  if (largest > 0) {
-    const int magnitude = static_cast<int>(std::floor(std::log10(largest)));
-    if (magnitude < -4 || magnitude >= 5) {
-      shift = magnitude;
-      ticks.multiplier = PowerOfTenText(magnitude);
-    }
+  // A lone zero tick is scaled as a tick one step away would be, so that its label never needs
+  // more decimals than the step has digits (hundreds, for a range within 1e-300 of zero).
+  const double largest = std::max({std::abs(first_k), std::abs(last_k), 1.0}) * ticks.step;
+  const int magnitude = static_cast<int>(std::floor(std::log10(largest)));
+  if (magnitude < -4 || magnitude >= 5) {
+    shift = magnitude;
+    ticks.multiplier = PowerOfTenText(magnitude);
   }
   const int decimals = std::max(0, shift - exponent + (mantissa == 2.5 ? 1 : 0));
   for (int i = 0; i < count; ++i) {

@@ -21,7 +21,9 @@ struct TickSet {
   double step = 0;
 };
 
-// Requires finite lo < hi and max_intervals >= 1.
+// Requires finite lo < hi and max_intervals >= 1. Any such limits get finite ticks: a span
+// wider than the largest double may take one interval more than max_intervals, and limits
+// closer than 1e-307 may have no tick between them.
 TickSet ComputeTicks(double lo, double hi, int max_intervals);
 
 // How many intervals fit along an axis of `length` pixels when labels need `spacing` pixels

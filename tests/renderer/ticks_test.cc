@@ -103,6 +103,46 @@ TEST(TicksTest, PropertiesHoldOverManyRanges) {
   }
 }
 
+// Limits a figure may give (the loader accepts any finite pair) but whose span or step doubles
+// cannot hold: -1e308 1e308 once made the step infinite and cast log10(inf) to int.
+TEST(TicksTest, RangesAtTheEndsOfTheDoublesGetFiniteTicks) {
+  struct Case {
+    double lo, hi;
+    int intervals;
+  };
+  for (const Case& c : {Case{-1e308, 1e308, 9}, Case{-1e308, 1e308, 1},
+                        Case{-1.7976931348623157e308, 1.7976931348623157e308, 4},
+                        Case{0, 5e-324, 5}, Case{-1e-310, 1e-310, 1}, Case{1e-310, 2e-310, 9}}) {
+    SCOPED_TRACE(testing::Message() << c.lo << " " << c.hi << " " << c.intervals);
+    const TickSet ticks = ComputeTicks(c.lo, c.hi, c.intervals);
+    EXPECT_TRUE(std::isfinite(ticks.step) && ticks.step > 0) << ticks.step;
+    ASSERT_EQ(ticks.values.size(), ticks.labels.size());
+    for (std::size_t i = 0; i < ticks.values.size(); ++i) {
+      EXPECT_TRUE(std::isfinite(ticks.values[i]));
+      EXPECT_GE(ticks.values[i], c.lo);
+      EXPECT_LE(ticks.values[i], c.hi);
+      EXPECT_LE(ticks.labels[i].size(), 24u) << ticks.labels[i];
+    }
+  }
+  // Halving the limits before subtracting keeps the usual step choice: 2e308 / 9 -> 2.5e307.
+  const TickSet wide = ComputeTicks(-1e308, 1e308, 9);
+  EXPECT_EQ(wide.step, 2.5e307);
+  EXPECT_EQ(wide.values.front(), -1e308);
+  EXPECT_EQ(wide.values.back(), 1e308);
+  EXPECT_EQ(wide.multiplier, "×10³⁰⁸");
+  // One interval cannot span 2e308: the largest step, 1e308, gives three ticks.
+  EXPECT_EQ(ComputeTicks(-1e308, 1e308, 1).values, (std::vector<double>{-1e308, 0, 1e308}));
+}
+
+TEST(TicksTest, LoneZeroTickHasAShortLabel) {
+  // The step 2e-62 puts only 0 inside the range; its label once carried 62 decimals, more than
+  // the label buffer holds.
+  const TickSet ticks = ComputeTicks(-1e-62, 1e-62, 1);
+  EXPECT_EQ(ticks.values, (std::vector<double>{0}));
+  EXPECT_EQ(ticks.labels, (Labels{"0"}));
+  EXPECT_EQ(ticks.multiplier, "×10⁻⁶²");
+}
+
 TEST(TicksTest, RejectsEmptyRange) {
   EXPECT_THROW(ComputeTicks(1, 1, 5), std::invalid_argument);
   EXPECT_THROW(ComputeTicks(0, NAN, 5), std::invalid_argument);

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Builds blocksim with clang, AddressSanitizer (which brings LeakSanitizer on Linux) and
+# UndefinedBehaviorSanitizer in build-sanitize/, then runs every test under them. Any report
+# fails the run; leaks inside Mesa and LLVM are suppressed by tests/sanitizers/lsan.supp.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+root="$(pwd)"
+
+# The build itself runs test binaries (GoogleTest's test discovery), so the options apply to it
+# too. detect_leaks is ASan's default on Linux; it is spelled out because the suppressions rely
+# on it.
+export ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
+
+# -O1 keeps stack traces exact and the paper's long runs bearable; no NDEBUG, so that Eigen's
+# bounds assertions stay on. The benchmarks are left out: they test speed, not correctness.
+CC=clang-14 CXX=clang++-14 cmake -S . -B build-sanitize -G Ninja \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
+  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DBLOCKSIM_SANITIZE=address,undefined \
+  -DBLOCKSIM_BUILD_BENCH=OFF -DBLOCKSIM_WERROR=ON
+cmake --build build-sanitize -j2
+ctest --test-dir build-sanitize --output-on-failure -j2
