@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include "core/join_names.h"
 #include "core/numbers.h"
@@ -14,6 +15,10 @@ namespace {
 
 bool IsNameChar(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 bool IsBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+bool IsControl(char c) {
+  const unsigned char code = static_cast<unsigned char>(c);
+  return (code < 0x20 && !IsBlank(c)) || code == 0x7F;
+}
 bool EndsOperand(char c) { return IsNameChar(c) || c == ')' || c == '.'; }
 bool StartsOperand(char c) { return IsNameChar(c) || c == '(' || c == '.'; }
 
@@ -98,6 +103,15 @@ std::vector<std::string> SplitList(std::string_view text) {
 double EvaluateNumber(const std::string& text, const Scope& scope, const Origin& origin,
                       const std::string& what) {
   if (Trim(text).empty()) throw Error(origin, what + " is empty");
+  // muParser skips some control characters ("a\x01" is a) and stops at others, and a message
+  // that quotes the text would carry them to the terminal.
+  if (const auto control = std::find_if(text.begin(), text.end(), IsControl);
+      control != text.end()) {
+    char code[8];
+    std::snprintf(code, sizeof code, "U+%04X", static_cast<unsigned char>(*control));
+    throw Error(origin, what + ": control character " + code + " at position " +
+                            std::to_string(control - text.begin()) + " of the expression");
+  }
   if (const std::vector<std::string> elements = SplitList(text); elements.size() != 1) {
     throw Error(origin, what + " must be one number, got " + std::to_string(elements.size()) +
                             " values in " + Quote(text));

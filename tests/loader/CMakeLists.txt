@@ -3,6 +3,7 @@ blocksim_test(NAME loader_tests
     compile_loaded_test.cc
     expression_test.cc
     figure_test.cc
+    fuzz_findings_test.cc
     loader_errors_test.cc
     loader_test.cc
     loader_test_util.cc
