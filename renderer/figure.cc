@@ -10,6 +10,11 @@ namespace {
 
 constexpr int kMinSize = 16;
 constexpr int kMaxSize = 16384;  // the largest viewport Mesa's software rasterizer allows
+// Beyond these the layout's per-row and per-column arrays and the strokes' round caps and joins
+// (about 3 triangles per pixel of width) grow without use: a 2e9-row grid took 14 GB, a line
+// 1e6 px wide half a gigabyte for 100 points.
+constexpr int kMaxGrid = 64;
+constexpr double kMaxLineWidth = 100;
 
 std::string Quoted(const std::string& text) { return "\"" + text + "\""; }
 
@@ -48,9 +53,10 @@ void ValidateSeries(const Series& series, const std::string& where, const Origin
     throw FigureError(origin, where + ": unknown colour " + Quoted(series.color) +
                                   " (use #rrggbb or a name such as tab:blue)");
   }
-  if (!(series.width > 0) || !std::isfinite(series.width)) {
+  if (!(series.width > 0 && series.width <= kMaxLineWidth)) {
     throw FigureError(origin, where + ": line width " + FormatNumber(series.width) +
-                                  " must be a positive number of pixels");
+                                  " must be a positive number of pixels, at most " +
+                                  FormatNumber(kMaxLineWidth));
   }
 }
 
@@ -74,7 +80,7 @@ void ValidateCell(const Figure& figure, std::size_t index, const std::string& wh
   const Axes& axes = figure.axes[index];
   const Origin& origin = Innermost(axes.origin, figure.origin);
   if (axes.row < 0 || axes.col < 0 || axes.row_span < 1 || axes.col_span < 1 ||
-      axes.row + axes.row_span > figure.rows || axes.col + axes.col_span > figure.cols) {
+      axes.row_span > figure.rows - axes.row || axes.col_span > figure.cols - axes.col) {
     throw FigureError(
         origin, where + " at row " + std::to_string(axes.row) + ", column " +
                     std::to_string(axes.col) + " spanning " + std::to_string(axes.row_span) + "x" +
@@ -102,9 +108,11 @@ void ValidateFigure(const Figure& figure) {
                                   std::to_string(figure.height) + " px is outside [" +
                                   std::to_string(kMinSize) + ", " + std::to_string(kMaxSize) + "]");
   }
-  if (figure.rows < 1 || figure.cols < 1) {
+  if (figure.rows < 1 || figure.cols < 1 || figure.rows > kMaxGrid || figure.cols > kMaxGrid) {
     throw FigureError(origin, "figure grid " + std::to_string(figure.rows) + "x" +
-                                  std::to_string(figure.cols) + " needs at least one cell");
+                                  std::to_string(figure.cols) +
+                                  " needs at least one cell and at most " +
+                                  std::to_string(kMaxGrid) + " rows and columns");
   }
   if (!(figure.font_size >= 4 && figure.font_size <= 400)) {
     throw FigureError(origin,

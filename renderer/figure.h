@@ -89,9 +89,10 @@ class FigureError : public Error {
   using Error::Error;
 };
 
-// Throws FigureError for: no axes, a size outside [16, 16384] px, an axes outside the grid or on
-// top of another, x and y of different lengths, an unknown colour, a non-positive line width,
-// fixed limits that are not finite or not increasing, and insets with an empty rectangle.
+// Throws FigureError for: no axes, a size outside [16, 16384] px, a grid of more than 64 rows or
+// columns, an axes outside the grid or on top of another, x and y of different lengths, an
+// unknown colour, a line width outside (0, 100] px, fixed limits that are not finite or not
+// increasing, and insets with an empty rectangle.
 void ValidateFigure(const Figure& figure);
 
 // The names the figure XML uses: "solid" "dashed" "dotted" "dashdot" (or "-" "--" ":" "-."),

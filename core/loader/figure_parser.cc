@@ -7,6 +7,7 @@
 
 #include "core/join_names.h"
 #include "core/loader/element_rules.h"
+#include "core/numbers.h"
 
 namespace blocksim {
 namespace {
@@ -61,6 +62,22 @@ int Integer(const XmlElement& element, std::string_view attribute, int fallback,
   return value ? PlainInteger(element, attribute, *value, minimum) : fallback;
 }
 
+// The renderer's upper limits (renderer/figure.cc), checked here too so that a figure it would
+// refuse is reported before the run rather than after it.
+constexpr int kMaxSize = 16384;
+constexpr int kMaxGrid = 64;
+constexpr double kMaxLineWidth = 100;
+
+int IntegerUpTo(const XmlElement& element, std::string_view attribute, int fallback, int minimum,
+                int maximum) {
+  const int value = Integer(element, attribute, fallback, minimum);
+  if (value > maximum) {
+    throw Error(element.origin, DescribeAttribute(element, attribute) + " must be at most " +
+                                    std::to_string(maximum) + ", got " + std::to_string(value));
+  }
+  return value;
+}
+
 FigureLineSpec ParseLine(const XmlElement& element) {
   CheckAttributes(element, {"signal", "label", "color", "width", "dash"});
   CheckChildren(element, {});
@@ -72,8 +89,10 @@ FigureLineSpec ParseLine(const XmlElement& element) {
                          "' ... 'tab:" + std::string(kTabColors.back()) + "'");
   if (const std::string* width = element.Find("width")) {
     line.width = PlainNumber(element, "width", *width);
-    if (line.width <= 0) {
-      throw Error(element.origin, DescribeAttribute(element, "width") + " must be positive");
+    if (line.width <= 0 || line.width > kMaxLineWidth) {
+      throw Error(element.origin,
+                  DescribeAttribute(element, "width") + " must be positive and at most " +
+                      FormatNumber(kMaxLineWidth) + " (pixels), got '" + *width + "'");
     }
   }
   line.dash = OneOf(element, "dash", "solid", IsDash, "one of " + Join(kDashes));
@@ -101,7 +120,7 @@ FigureAxesSpec ParseAxes(const XmlElement& element, const FigureSpec& figure) {
   axes.col = Integer(element, "col", 0, 0);
   axes.row_span = Integer(element, "row-span", 1, 1);
   axes.col_span = Integer(element, "col-span", 1, 1);
-  if (axes.row + axes.row_span > figure.rows || axes.col + axes.col_span > figure.cols) {
+  if (axes.row_span > figure.rows - axes.row || axes.col_span > figure.cols - axes.col) {
     throw Error(element.origin, "<axes> at row " + std::to_string(axes.row) + ", col " +
                                     std::to_string(axes.col) + " does not fit the figure's " +
                                     std::to_string(figure.rows) + "x" +
@@ -148,10 +167,10 @@ FigureSpec ParseFigure(const XmlElement& element) {
     throw Error(element.origin, DescribeAttribute(element, "file") +
                                     " must name a .png file, got '" + figure.file + "'");
   }
-  figure.width = Integer(element, "width", figure.width, 1);
-  figure.height = Integer(element, "height", figure.height, 1);
-  figure.rows = Integer(element, "rows", figure.rows, 1);
-  figure.cols = Integer(element, "cols", figure.cols, 1);
+  figure.width = IntegerUpTo(element, "width", figure.width, 1, kMaxSize);
+  figure.height = IntegerUpTo(element, "height", figure.height, 1, kMaxSize);
+  figure.rows = IntegerUpTo(element, "rows", figure.rows, 1, kMaxGrid);
+  figure.cols = IntegerUpTo(element, "cols", figure.cols, 1, kMaxGrid);
   figure.title = Text(element, "title");
   figure.origin = element.origin;
   if (element.children.empty()) {

@@ -78,6 +78,27 @@ TEST_F(FuzzFindingsTest, AllowedReferencesAndCommentsStillLoad) {
   EXPECT_EQ(Load(path).name, "aBC\td");
 }
 
+TEST_F(FuzzFindingsTest, FigureLimitsAreCheckedBeforeTheRun) {
+  // Each was accepted and then ran away in the renderer (rows, line width) or overflowed int
+  // (row + row-span), or was refused only after the run (width).
+  const std::string head = "<diagram>\n  <log><signal port=\"m.y\" as=\"w\"/></log>\n";
+  EXPECT_TRUE(LoadFailsAt(head + "<figure file=\"f.png\" rows=\"2000000000\"><axes/></figure>"
+                                 "</diagram>",
+                          "3:1",
+                          {"attribute 'rows' of <figure> must be at most 64, got 2000000000"}));
+  EXPECT_TRUE(LoadFailsAt(head + "<figure file=\"f.png\" width=\"2000000000\"><axes/></figure>"
+                                 "</diagram>",
+                          "3:1", {"attribute 'width' of <figure> must be at most 16384"}));
+  EXPECT_TRUE(LoadFailsAt(head + "<figure file=\"f.png\"><axes row=\"2147483647\" "
+                                 "row-span=\"2147483647\"/></figure></diagram>",
+                          "3:22", {"<axes> at row 2147483647", "does not fit the figure's 1x1"}));
+  EXPECT_TRUE(LoadFailsAt(head + "<figure file=\"f.png\"><axes><line signal=\"w\" "
+                                 "width=\"1e6\"/></axes></figure></diagram>",
+                          "3:28",
+                          {"attribute 'width' of <line> must be positive and at most 100 "
+                           "(pixels), got '1e6'"}));
+}
+
 TEST(FuzzFindingsExpressionTest, ControlCharactersAreRejected) {
   // Expressions also come from --set, past the XML checks. muParser read "a\x01" as a.
   Scope scope;

@@ -93,6 +93,25 @@ TEST(FigureTest, BadLimitsWidthsAndInsets) {
   ExpectError(figure, {"inset 0", "is empty"});
 }
 
+// Limits the fuzzer's layouts ran into: a 2e9-row grid allocated gigabytes per layout pass, a
+// line 1e6 px wide hundreds of megabytes of round joins, and row + row-span overflowed int.
+TEST(FigureTest, GridsLineWidthsAndSpansHaveLimits) {
+  Figure figure = OneAxes();
+  figure.rows = 2000000000;
+  ExpectError(figure, {"figure grid 2000000000x1", "at most 64 rows and columns"});
+  figure = OneAxes();
+  figure.axes[0].series[0].width = 1e6;
+  ExpectError(figure, {"line width 1e+06 must be a positive number of pixels, at most 100"});
+  figure = OneAxes();
+  figure.axes[0].row = 2147483647;
+  figure.axes[0].row_span = 2147483647;
+  ExpectError(figure, {"lies outside the 1x1 grid"});
+  figure = OneAxes();
+  figure.rows = 64;
+  figure.axes[0].series[0].width = 100;
+  EXPECT_EQ(ErrorOf(figure), "no error");
+}
+
 TEST(FigureTest, BadFigureSize) {
   Figure figure = OneAxes();
   figure.width = 0;
