@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "renderer/inset_layout.h"
 #include "renderer/legend_layout.h"
@@ -16,6 +17,7 @@ struct Limits {
 };
 
 constexpr int kMaxLayoutPasses = 6;
+constexpr double kLargest = std::numeric_limits<double>::max();
 
 // The axis limits: fixed sides as given, free sides at the data extreme plus `margin` times the
 // data span. A flat data range is widened first (by 5 % of its value, or by 1 around zero).
@@ -25,13 +27,24 @@ Limits ResolveLimits(const AxisRange& range, std::optional<Limits> data) {
     const double half = limits.lo == 0 ? 1 : 0.05 * std::abs(limits.lo);
     limits = {limits.lo - half, limits.hi + half};
   }
-  const double span = limits.hi - limits.lo;
+  const double span = std::min(limits.hi - limits.lo, kLargest);  // data from -1e308 to 1e308
   limits = {limits.lo - range.margin * span, limits.hi + range.margin * span};
   if (range.min) limits.lo = *range.min;
   if (range.max) limits.hi = *range.max;
   if (!(limits.lo < limits.hi)) {
     // One side is fixed beyond all the data: keep it and give the axis the data's span.
     limits = range.min ? Limits{limits.lo, limits.lo + span} : Limits{limits.hi - span, limits.hi};
+  }
+  // Near the largest doubles the widening, the margins or the span overflow, and a fixed side
+  // far beyond the data may be too large for the span to move the other (1e300 + 0.1); the
+  // axis keeps to finite, distinct limits.
+  limits = {std::max(limits.lo, -kLargest), std::min(limits.hi, kLargest)};
+  if (limits.lo == limits.hi) {
+    if (limits.hi < kLargest) {
+      limits.hi = std::nextafter(limits.hi, kLargest);
+    } else {
+      limits.lo = std::nextafter(limits.lo, -kLargest);
+    }
   }
   return limits;
 }

@@ -8,6 +8,7 @@
 // until it no longer changes. Series are mapped to pixels, decimated per pixel column and
 // clipped. The result is everything the painter needs: it computes nothing but draws.
 
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -31,7 +32,11 @@ struct AxisLayout {
   TickSet ticks;
 
   double ToPixel(double value) const {
-    return pixel_lo + (value - lo) * (pixel_hi - pixel_lo) / (hi - lo);
+    const double pixel = pixel_lo + (value - lo) * (pixel_hi - pixel_lo) / (hi - lo);
+    if (std::isfinite(pixel)) return pixel;
+    // Limits such as -1e308 1e308 overflow the differences and the product; halved values and
+    // the fraction of the span do not.
+    return pixel_lo + (value / 2 - lo / 2) / (hi / 2 - lo / 2) * (pixel_hi - pixel_lo);
   }
 };
 

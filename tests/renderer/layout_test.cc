@@ -131,6 +131,29 @@ TEST_F(LayoutTest, FlatDataGetsARange) {
   EXPECT_EQ(layout.axes[0].main.y.hi, 1);
 }
 
+// Data near the largest doubles made the margins overflow to infinite limits, and ComputeTicks
+// then threw std::invalid_argument; a fixed side far beyond the data (1e300 above data near 1)
+// left no span at all.
+TEST_F(LayoutTest, LimitsStayFiniteAndDistinct) {
+  for (const auto& [data, range] :
+       {std::pair{std::vector<double>{-1e308, 1e308}, AxisRange{}},
+        std::pair{std::vector<double>{1.7976931348623157e308, 1.7976931348623157e308}, AxisRange{}},
+        std::pair{std::vector<double>{0, 1}, AxisRange{.min = 1e300}},
+        std::pair{std::vector<double>{0, 1}, AxisRange{.max = -1.7976931348623157e308}}}) {
+    Figure figure{.width = 600, .height = 400};
+    figure.axes.push_back({.y_range = range});
+    figure.axes[0].series.push_back({.x = {0, 1}, .y = data});
+    const FigureLayout layout = LayoutFigure(figure, font_);
+    const AxisLayout& y = layout.axes[0].main.y;
+    SCOPED_TRACE(testing::Message() << data[0] << " " << data[1]);
+    EXPECT_TRUE(std::isfinite(y.lo) && std::isfinite(y.hi) && y.lo < y.hi) << y.lo << " " << y.hi;
+    for (double tick : y.ticks.values) {
+      EXPECT_GE(y.ToPixel(tick), layout.axes[0].main.plot.top - 1e-6);
+      EXPECT_LE(y.ToPixel(tick), layout.axes[0].main.plot.bottom + 1e-6);
+    }
+  }
+}
+
 TEST_F(LayoutTest, BestLegendAvoidsTheData) {
   // The diagonal y = x crosses the upper right and lower left corners; the upper left is free.
   Figure figure{.width = 600, .height = 400};
