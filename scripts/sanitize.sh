@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # Builds blocksim with clang, AddressSanitizer (which brings LeakSanitizer on Linux) and
 # UndefinedBehaviorSanitizer in build-sanitize/, then runs every test under them. Any report
-# fails the run; leaks inside Mesa and LLVM are suppressed by tests/sanitizers/lsan.supp.
+# fails the run; leaks inside Mesa are suppressed by tests/sanitizers/lsan.supp.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$(pwd)"
 
-# The build itself runs test binaries (GoogleTest's test discovery), so the options apply to it
-# too. detect_leaks is ASan's default on Linux; it is spelled out because the suppressions rely
-# on it.
-export ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1:check_initialization_order=1"
+# The build itself runs the test binaries (GoogleTest's test discovery), so the options are set
+# for it as well. Leak checking is ASan's default on Linux; it is spelled out all the same.
+export ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:strict_string_checks=1"
+ASAN_OPTIONS+=":check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 
