@@ -6,7 +6,6 @@
 #include <string>
 
 #include "apps/diagram_graph.h"
-
 #include "core/block_registry.h"
 
 namespace blocksim {

@@ -39,7 +39,8 @@ Json Indices(const CompiledModel& model, const Simulator& simulator) {
       continue;
     }
     Json elements = Json::array();
-    for (int e = 0; e < index.slot.width; ++e) elements.push_back(simulator.SignalValue(index.slot, e));
+    for (int e = 0; e < index.slot.width; ++e)
+      elements.push_back(simulator.SignalValue(index.slot, e));
     indices[index.name] = std::move(elements);
   }
   return indices;

@@ -25,8 +25,7 @@ struct RunOutcome {
 };
 
 nlohmann::ordered_json MetricsJson(const LoadedDiagram& loaded, const CompiledModel& model,
-                                   const Simulator& simulator,
-                                   const RunOutcome& outcome);
+                                   const Simulator& simulator, const RunOutcome& outcome);
 
 // Writes `metrics` as indented JSON, atomically.
 void WriteMetrics(const nlohmann::ordered_json& metrics, const std::string& path);

@@ -91,8 +91,8 @@ class Report {
     const std::string signal = row.at("signal");
     const int column = run.signals.FindColumn(signal);
     if (column < 0) {
-      throw Error({where}, "no logged signal '" + signal + "' in " +
-                               row.at("diagram").get<std::string>());
+      throw Error({where},
+                  "no logged signal '" + signal + "' in " + row.at("diagram").get<std::string>());
     }
     const double from = row.value("from", -INFINITY), to = row.value("to", INFINITY);
     const std::string stat = row.at("stat");

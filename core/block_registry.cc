@@ -28,7 +28,8 @@ size_t EditDistance(const std::string& a, const std::string& b) {
 
 bool FitsKind(const ParameterValue& value, ParameterKind kind) {
   switch (kind) {
-    case ParameterKind::kText: return std::holds_alternative<std::string>(value);
+    case ParameterKind::kText:
+      return std::holds_alternative<std::string>(value);
     case ParameterKind::kVector:
       return std::holds_alternative<double>(value) ||
              std::holds_alternative<std::vector<double>>(value);
@@ -56,9 +57,7 @@ void BlockRegistry::Add(BlockType type) {
   types_.push_back(std::make_shared<const BlockType>(std::move(type)));
 }
 
-const BlockType* BlockRegistry::Find(const std::string& name) const {
-  return Share(name).get();
-}
+const BlockType* BlockRegistry::Find(const std::string& name) const { return Share(name).get(); }
 
 std::shared_ptr<const BlockType> BlockRegistry::Share(const std::string& name) const {
   for (const auto& type : types_) {
@@ -106,8 +105,8 @@ Parameters BlockRegistry::Complete(const BlockType& type, const Parameters& give
     } else if (spec.default_value) {
       complete.Set(spec.name, *spec.default_value);
     } else {
-      throw ParameterError(spec.name, type.name + " needs parameter '" + spec.name + "' (" +
-                                          spec.help + ")");
+      throw ParameterError(spec.name,
+                           type.name + " needs parameter '" + spec.name + "' (" + spec.help + ")");
     }
     // Whole numbers only, and seeds exact.
     if (spec.kind == ParameterKind::kInteger) complete.GetInteger(spec.name);

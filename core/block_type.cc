@@ -14,27 +14,33 @@ const ParameterSpec* BlockType::FindParameter(const std::string& parameter) cons
 
 const ParameterSpec& BlockType::Parameter(const std::string& parameter) const {
   if (const ParameterSpec* spec = FindParameter(parameter)) return *spec;
-  throw ParameterError(parameter, name + " has no parameter '" + parameter +
-                                      "' (its parameters: " +
+  throw ParameterError(parameter, name + " has no parameter '" + parameter + "' (its parameters: " +
                                       JoinNames(parameters, &ParameterSpec::name) + ")");
 }
 
 const char* ToString(BlockCategory category) {
   switch (category) {
-    case BlockCategory::kSources: return "sources";
-    case BlockCategory::kMath: return "math";
-    case BlockCategory::kNonlinear: return "nonlinear";
-    case BlockCategory::kDiscrete: return "discrete";
-    case BlockCategory::kAdrc: return "adrc";
-    case BlockCategory::kPlants: return "plants";
-    case BlockCategory::kIndices: return "indices";
+    case BlockCategory::kSources:
+      return "sources";
+    case BlockCategory::kMath:
+      return "math";
+    case BlockCategory::kNonlinear:
+      return "nonlinear";
+    case BlockCategory::kDiscrete:
+      return "discrete";
+    case BlockCategory::kAdrc:
+      return "adrc";
+    case BlockCategory::kPlants:
+      return "plants";
+    case BlockCategory::kIndices:
+      return "indices";
   }
   return "?";
 }
 
 const std::vector<BlockCategory>& AllBlockCategories() {
   static const std::vector<BlockCategory> all = {
-      BlockCategory::kSources, BlockCategory::kMath,   BlockCategory::kNonlinear,
+      BlockCategory::kSources,  BlockCategory::kMath, BlockCategory::kNonlinear,
       BlockCategory::kDiscrete, BlockCategory::kAdrc, BlockCategory::kPlants,
       BlockCategory::kIndices};
   return all;

@@ -44,15 +44,14 @@ struct BlockType {
 template <class B, class Settings>
 BlockType DescribeBlock(const ParameterTable<Settings>& table, BlockCategory category,
                         std::string summary, std::string equations, Parameters example = {}) {
-  return {table.block_type(),
-          category,
-          std::move(summary),
-          std::move(equations),
-          table.Specs(),
-          [&table](const Parameters& complete) {
-            return std::make_unique<B>(table.Read(complete));
-          },
-          std::move(example)};
+  return {
+      table.block_type(),
+      category,
+      std::move(summary),
+      std::move(equations),
+      table.Specs(),
+      [&table](const Parameters& complete) { return std::make_unique<B>(table.Read(complete)); },
+      std::move(example)};
 }
 
 }  // namespace blocksim

@@ -115,8 +115,8 @@ std::string CompiledModel::DescribeSignal(int offset) const {
     for (int port = 0; port < leaf.block->num_outputs(); ++port) {
       const int local = offset - leaf.output_offset[port];
       if (local >= 0 && local < leaf.block->output_port(port).width) {
-        std::string text = "block '" + leaf.name + "' output '" +
-                           leaf.block->output_port(port).name + "'";
+        std::string text =
+            "block '" + leaf.name + "' output '" + leaf.block->output_port(port).name + "'";
         if (leaf.block->output_port(port).width > 1) {
           text += " element " + std::to_string(local);
         }
@@ -147,9 +147,9 @@ void CompiledModel::EvaluateDerivatives(RunState& state, double* derivatives) co
 void CompiledModel::EvaluateZeroCrossings(RunState& state, double* functions) const {
   for (int index : crossing_leaves_) {
     const Block& block = state.block(index);
-    block.CalcZeroCrossings(state.context(index),
-                            VectorRef(functions + leaves_[index].slots.mode_offset,
-                                      block.num_zero_crossings()));
+    block.CalcZeroCrossings(
+        state.context(index),
+        VectorRef(functions + leaves_[index].slots.mode_offset, block.num_zero_crossings()));
   }
 }
 

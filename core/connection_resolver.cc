@@ -102,8 +102,8 @@ class Resolver {
     if (block_name.empty()) {
       if (!HasBoundary(diagram.inports(), port)) {
         Fail(connection.origin, where + ": '" + port + "' is not a block port ('block.port') " +
-                                    "nor an inport of '" + diagram.name() + "' (its inports: " +
-                                    BoundaryList(diagram.inports()) + ")");
+                                    "nor an inport of '" + diagram.name() +
+                                    "' (its inports: " + BoundaryList(diagram.inports()) + ")");
       }
       driver.boundary = BoundaryKey{path, port, true};
       return driver;
@@ -114,8 +114,8 @@ class Resolver {
       const int index = block->FindOutput(port);
       if (index < 0) {
         Fail(connection.origin, where + ": block '" + full_name + "' (" + block->type() +
-                                    ") has no output '" + port + "' (its outputs: " +
-                                    PortList(*block, true) + ")");
+                                    ") has no output '" + port +
+                                    "' (its outputs: " + PortList(*block, true) + ")");
       }
       driver.leaf = LeafOutput{leaf, index};
       return driver;
@@ -140,8 +140,8 @@ class Resolver {
     if (block_name.empty()) {
       if (!HasBoundary(diagram.outports(), port)) {
         Fail(connection.origin, where + ": '" + port + "' is not a block port ('block.port') " +
-                                    "nor an outport of '" + diagram.name() + "' (its outports: " +
-                                    BoundaryList(diagram.outports()) + ")");
+                                    "nor an outport of '" + diagram.name() +
+                                    "' (its outports: " + BoundaryList(diagram.outports()) + ")");
       }
       Drive(BoundaryKey{path, port, false}, std::move(driver), connection.to);
       return;
@@ -152,8 +152,8 @@ class Resolver {
       const int index = block->FindInput(port);
       if (index < 0) {
         Fail(connection.origin, where + ": block '" + full_name + "' (" + block->type() +
-                                    ") has no input '" + port + "' (its inputs: " +
-                                    PortList(*block, false) + ")");
+                                    ") has no input '" + port +
+                                    "' (its inputs: " + PortList(*block, false) + ")");
       }
       const auto [existing, inserted] = input_drivers_.try_emplace({leaf, index}, driver);
       if (!inserted) {
@@ -191,12 +191,12 @@ class Resolver {
       const auto it = boundary_drivers_.find(key);
       if (it == boundary_drivers_.end()) {
         const std::string kind = key.inport ? "inport" : "outport";
-        const std::string owner = key.subsystem.empty() ? "the top-level diagram" :
-                                                          "subsystem '" + key.subsystem + "'";
+        const std::string owner =
+            key.subsystem.empty() ? "the top-level diagram" : "subsystem '" + key.subsystem + "'";
         const auto origin = flat_.subsystem_origin.find(key.subsystem);
         Fail(origin == flat_.subsystem_origin.end() ? current->origin : origin->second,
-             kind + " '" + key.port + "' of " + owner + " is not connected (it feeds '" +
-                 consumer + "')");
+             kind + " '" + key.port + "' of " + owner + " is not connected (it feeds '" + consumer +
+                 "')");
       }
       current = &it->second;
     }

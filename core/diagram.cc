@@ -14,8 +14,8 @@ void Diagram::AddEntry(BlockEntry entry) {
   }
   for (const BlockEntry& existing : blocks_) {
     if (existing.name == entry.name) {
-      throw CompileError(entry.origin, "duplicate block name '" + entry.name + "' in diagram '" +
-                                           name_ + "'");
+      throw CompileError(entry.origin,
+                         "duplicate block name '" + entry.name + "' in diagram '" + name_ + "'");
     }
   }
   for (const Boundary& port : inports_) {

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
+#include "core/base/errors.h"
 #include "core/block.h"
 #include "core/block_recipe.h"
-#include "core/base/errors.h"
 
 namespace blocksim {
 

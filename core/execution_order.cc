@@ -100,8 +100,8 @@ class Sorter {
   }
 
   const FlatDiagram& flat_;
-  std::vector<int> first_node_;         // node index of (leaf, port 0)
-  std::vector<LeafOutput> node_port_;   // the output port of each node
+  std::vector<int> first_node_;        // node index of (leaf, port 0)
+  std::vector<LeafOutput> node_port_;  // the output port of each node
   std::vector<std::vector<Edge>> edges_;
 };
 

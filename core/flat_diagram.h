@@ -28,9 +28,9 @@ struct LeafOutput {
 
 struct FlatDiagram {
   std::vector<FlatLeaf> leaves;
-  std::map<std::string, int> leaf_index;               // by full name
-  std::map<std::string, const Diagram*> scopes;        // "" is the top level
-  std::map<std::string, Origin> subsystem_origin;      // by full path
+  std::map<std::string, int> leaf_index;           // by full name
+  std::map<std::string, const Diagram*> scopes;    // "" is the top level
+  std::map<std::string, Origin> subsystem_origin;  // by full path
   // Every diagram with its full path, each after the subsystems it holds.
   std::vector<std::pair<std::string, const Diagram*>> post_order;
 };

@@ -32,8 +32,12 @@ class ModelCompiler {
  private:
   void TakeLeaves(const FlatDiagram& flat) {
     for (const FlatLeaf& leaf : flat.leaves) {
-      model_.leaves_.push_back({leaf.name, std::move(leaf.entry->block),
-                                std::move(leaf.entry->recipe), leaf.origin, {}, {}});
+      model_.leaves_.push_back({leaf.name,
+                                std::move(leaf.entry->block),
+                                std::move(leaf.entry->recipe),
+                                leaf.origin,
+                                {},
+                                {}});
     }
   }
 

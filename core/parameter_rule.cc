@@ -23,8 +23,8 @@ ParameterRule Positive() {
 }
 
 ParameterRule NonNegative() {
-  return {[](double v) { return v >= 0 && std::isfinite(v); }, {},
-          "must be non-negative and finite"};
+  return {
+      [](double v) { return v >= 0 && std::isfinite(v); }, {}, "must be non-negative and finite"};
 }
 
 ParameterRule NonZero() {
@@ -32,12 +32,14 @@ ParameterRule NonZero() {
 }
 
 ParameterRule AtLeast(double minimum) {
-  return {[minimum](double v) { return v >= minimum && std::isfinite(v); }, {},
+  return {[minimum](double v) { return v >= minimum && std::isfinite(v); },
+          {},
           "must be at least " + FormatNumber(minimum)};
 }
 
 ParameterRule InRange(double low, double high) {
-  return {[low, high](double v) { return v >= low && v <= high; }, {},
+  return {[low, high](double v) { return v >= low && v <= high; },
+          {},
           "must be from " + FormatNumber(low) + " to " + FormatNumber(high)};
 }
 

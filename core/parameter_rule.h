@@ -10,9 +10,9 @@
 namespace blocksim {
 
 struct ParameterRule {
-  std::function<bool(double)> number;             // for numbers and vector elements; or empty
-  std::function<bool(const std::string&)> text;   // for text; or empty
-  std::string statement;                          // "must be positive"
+  std::function<bool(double)> number;            // for numbers and vector elements; or empty
+  std::function<bool(const std::string&)> text;  // for text; or empty
+  std::string statement;                         // "must be positive"
 
   bool Holds(double value) const { return !number || number(value); }
   bool Holds(const std::string& value) const { return !text || text(value); }
@@ -23,7 +23,7 @@ ParameterRule NotNan();       // any value but NaN; limits may be infinite
 ParameterRule Positive();     // 0 < v < inf
 ParameterRule NonNegative();  // 0 <= v < inf
 ParameterRule NonZero();      // finite and not 0
-ParameterRule AtLeast(double minimum);  // minimum <= v < inf
+ParameterRule AtLeast(double minimum);           // minimum <= v < inf
 ParameterRule InRange(double low, double high);  // low <= v <= high
 ParameterRule OneOf(std::vector<std::string> choices);
 ParameterRule AnyText();

@@ -20,10 +20,10 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <type_traits>
 #include <utility>
-#include <functional>
 #include <vector>
 
 #include "core/parameter_rule.h"

@@ -8,17 +8,21 @@ namespace blocksim {
 
 const char* ToString(ParameterKind kind) {
   switch (kind) {
-    case ParameterKind::kNumber: return "number";
-    case ParameterKind::kInteger: return "integer";
-    case ParameterKind::kVector: return "vector";
-    case ParameterKind::kText: return "text";
-    case ParameterKind::kSeed: return "seed";
+    case ParameterKind::kNumber:
+      return "number";
+    case ParameterKind::kInteger:
+      return "integer";
+    case ParameterKind::kVector:
+      return "vector";
+    case ParameterKind::kText:
+      return "text";
+    case ParameterKind::kSeed:
+      return "seed";
   }
   return "?";
 }
 
-Parameters::Parameters(
-    std::initializer_list<std::pair<const std::string, ParameterValue>> values) {
+Parameters::Parameters(std::initializer_list<std::pair<const std::string, ParameterValue>> values) {
   for (const auto& [name, value] : values) Set(name, value);
 }
 
@@ -49,7 +53,8 @@ const ParameterValue& Parameters::Get(const std::string& name) const {
 double Parameters::GetNumber(const std::string& name) const {
   const ParameterValue& value = Get(name);
   if (const double* number = std::get_if<double>(&value)) return *number;
-  if (const auto* vector = std::get_if<std::vector<double>>(&value); vector && vector->size() == 1) {
+  if (const auto* vector = std::get_if<std::vector<double>>(&value);
+      vector && vector->size() == 1) {
     return vector->front();
   }
   throw ParameterError(name, "parameter '" + name + "' must be a number, got " + ToString(value));
@@ -68,8 +73,8 @@ std::vector<double> Parameters::GetVector(const std::string& name) const {
   const ParameterValue& value = Get(name);
   if (const double* number = std::get_if<double>(&value)) return {*number};
   if (const auto* vector = std::get_if<std::vector<double>>(&value)) return *vector;
-  throw ParameterError(name, "parameter '" + name + "' must be a list of numbers, got " +
-                                 ToString(value));
+  throw ParameterError(
+      name, "parameter '" + name + "' must be a list of numbers, got " + ToString(value));
 }
 
 const std::string& Parameters::GetText(const std::string& name) const {

@@ -115,8 +115,8 @@ void RunState::SetParameter(const std::string& block, const std::string& paramet
     throw ParameterError(e.parameter(), where + ": " + e.message());
   }
   if (!SameShape(model_->block(leaf), *rebuilt)) {
-    throw ParameterError(parameter, where + ": parameter '" + parameter + "' = " +
-                                        ToString(value) + " changes the block's ports or " +
+    throw ParameterError(parameter, where + ": parameter '" + parameter + "' = " + ToString(value) +
+                                        " changes the block's ports or " +
                                         "states; that needs a new compile");
   }
   Install(leaf, std::move(rebuilt), std::move(complete));

@@ -61,8 +61,8 @@ class RunState {
 
   const CompiledModel* model_;
   std::vector<const Block*> blocks_;
-  std::vector<std::unique_ptr<Block>> tuned_;     // per leaf; null where the compiled one serves
-  std::vector<Parameters> tuned_parameters_;      // per leaf; empty where not tuned
+  std::vector<std::unique_ptr<Block>> tuned_;  // per leaf; null where the compiled one serves
+  std::vector<Parameters> tuned_parameters_;   // per leaf; empty where not tuned
   std::vector<double> x0_;
   std::vector<double> xd0_;
   std::vector<double> signals_;

@@ -50,9 +50,9 @@ Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
   log_ = SignalLog(std::move(names));
   log_row_.resize(log_offsets_.size());
   const double span = config_.stop - config_.start;
-  const double rows = config_.output_step > 0 ? span / config_.output_step
-                                              : (IsFixedStep(config_.solver) ? span / config_.step
-                                                                             : 1024.0);
+  const double rows = config_.output_step > 0
+                          ? span / config_.output_step
+                          : (IsFixedStep(config_.solver) ? span / config_.step : 1024.0);
   log_.Reserve(static_cast<size_t>(std::min(rows, 1e8)) + 16);
   stepper_ = MakeStepper(config_, RightHandSide{this, &Simulator::EvaluateRightHandSide});
   x_ = run_.continuous_initial_state();
@@ -210,15 +210,14 @@ void Simulator::ReportUnderflow(double time, double step) {
   int fastest = -1;
   double largest = -1;
   for (size_t i = 0; i < x_.size(); ++i) {
-    const double scaled =
-        std::abs(scratch_[i]) / (config_.atol + config_.rtol * std::abs(x_[i]));
+    const double scaled = std::abs(scratch_[i]) / (config_.atol + config_.rtol * std::abs(x_[i]));
     if (std::isnan(scaled) || scaled > largest) {
       largest = std::isnan(scaled) ? kNever : scaled;
       fastest = static_cast<int>(i);
     }
   }
-  std::string message = "step size underflow (" + FormatNumber(step) + " s) at t = " +
-                        FormatNumber(time) + " with solver " + config_.solver;
+  std::string message = "step size underflow (" + FormatNumber(step) +
+                        " s) at t = " + FormatNumber(time) + " with solver " + config_.solver;
   if (fastest >= 0) {
     message += "; fastest-changing: " + model_.DescribeContinuousState(fastest);
   }

@@ -80,15 +80,15 @@ class Rosenbrock4Stepper final : public Stepper {
       f->Evaluate(x, f->base, t);
       f->shifted = x;
       for (size_t j = 0; j < n; ++j) {
-        const double h = std::sqrt(std::numeric_limits<double>::epsilon()) *
-                         std::max(1.0, std::abs(x[j]));
+        const double h =
+            std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::abs(x[j]));
         f->shifted[j] = x[j] + h;
         f->Evaluate(f->shifted, f->shifted_dxdt, t);
         for (size_t i = 0; i < n; ++i) jacobian(i, j) = (f->shifted_dxdt[i] - f->base[i]) / h;
         f->shifted[j] = x[j];
       }
-      const double ht = std::sqrt(std::numeric_limits<double>::epsilon()) *
-                        std::max(1.0, std::abs(t));
+      const double ht =
+          std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::abs(t));
       f->Evaluate(x, f->shifted_dxdt, t + ht);
       for (size_t i = 0; i < n; ++i) dfdt[i] = (f->shifted_dxdt[i] - f->base[i]) / ht;
     }
@@ -104,7 +104,7 @@ class Rosenbrock4Stepper final : public Stepper {
 }  // namespace
 
 std::unique_ptr<Stepper> MakeRosenbrock4Stepper(const SimulatorConfig& config,
-                                                           RightHandSide system) {
+                                                RightHandSide system) {
   return std::make_unique<Rosenbrock4Stepper>(system, config);
 }
 

@@ -118,8 +118,8 @@ class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
  public:
   CashKarpStepper(RightHandSide system, const SimulatorConfig& config)
       : SubSteppingStepper(system),
-        controlled_(odeint::make_controlled(config.atol, config.rtol, config.max_step,
-                                            CashKarp54())),
+        controlled_(
+            odeint::make_controlled(config.atol, config.rtol, config.max_step, CashKarp54())),
         next_step_(config.step) {}
 
   double Step(double limit) override {
@@ -148,11 +148,9 @@ double MinimumStep(double time) {
   return 1e3 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(time));
 }
 
-std::unique_ptr<Stepper> MakeStepper(const SimulatorConfig& config,
-                                                RightHandSide system) {
+std::unique_ptr<Stepper> MakeStepper(const SimulatorConfig& config, RightHandSide system) {
   if (config.solver == "euler") {
-    return std::make_unique<FixedStepper<odeint::euler<State>>>(system, config.start,
-                                                                config.step);
+    return std::make_unique<FixedStepper<odeint::euler<State>>>(system, config.start, config.step);
   }
   if (config.solver == "rk4") {
     return std::make_unique<FixedStepper<odeint::runge_kutta4<State>>>(system, config.start,

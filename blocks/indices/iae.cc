@@ -15,9 +15,7 @@ const ParameterTable<IndexWindow>& Table() {
 Iae::Iae(const IndexWindow& window)
     : TrackingErrorIndex(Table().block_type(), Table().Check(window)) {}
 
-double Iae::Integrand(const Context& context) const {
-  return std::abs(Error(context));
-}
+double Iae::Integrand(const Context& context) const { return std::abs(Error(context)); }
 
 BlockType Iae::Describe() {
   return DescribeBlock<Iae>(Table(), BlockCategory::kIndices, "integral of absolute error, |r - y|",

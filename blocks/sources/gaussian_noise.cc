@@ -54,9 +54,9 @@ void GaussianNoise::CalcOutput(int, const Context& context, VectorRef output) co
 
 void GaussianNoise::CalcDiscreteUpdate(const Context& context, VectorRef next_state) const {
   const double count = context.discrete_state()[1];
-  next_state[0] = settings_.mean + standard_deviation_ *
-                                       StandardNormal(settings_.seed,
-                                                      static_cast<std::uint64_t>(count));
+  next_state[0] =
+      settings_.mean +
+      standard_deviation_ * StandardNormal(settings_.seed, static_cast<std::uint64_t>(count));
   next_state[1] = count + 1;
 }
 

@@ -1,10 +1,11 @@
 #include "core/base/atomic_file.h"
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
-#include <unistd.h>
 
 #include "core/base/errors.h"
 
@@ -40,8 +41,7 @@ void WriteFileAtomicallyVia(const std::string& path,
   Commit(temp_path, path);
 }
 
-void WriteFileAtomically(const std::string& path,
-                         const std::function<void(std::ostream&)>& write) {
+void WriteFileAtomically(const std::string& path, const std::function<void(std::ostream&)>& write) {
   WriteFileAtomicallyVia(path, [&](const std::string& temp_path) {
     std::ofstream out(temp_path, std::ios::binary | std::ios::trunc);
     if (!out) throw Error({path}, "cannot open file for writing");

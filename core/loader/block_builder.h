@@ -10,8 +10,8 @@
 
 #include "core/block_registry.h"
 #include "core/loader/diagram_spec.h"
-#include "core/loader/loaded_diagram.h"
 #include "core/loader/expression.h"
+#include "core/loader/loaded_diagram.h"
 
 namespace blocksim {
 

@@ -10,8 +10,8 @@ CompiledModel CompileLoaded(Diagram diagram, const LoadedDiagram& loaded) {
     try {
       model.FindSignal(log.port, log.element);
     } catch (const CompileError& e) {
-      throw CompileError(loaded.log_origins[i], "<signal port=\"" + log.port + "\">: " +
-                                                    e.message());
+      throw CompileError(loaded.log_origins[i],
+                         "<signal port=\"" + log.port + "\">: " + e.message());
     }
   }
   return model;

@@ -24,8 +24,9 @@ BlockSpec DiagramBuilder::Overridden(const BlockSpec& block, const std::string& 
   for (InstanceOverride& override : overrides_) {
     if (override.instance != full_name) continue;
     override.applied = true;
-    const auto written = std::find_if(result.arguments.begin(), result.arguments.end(),
-                                      [&](const Argument& a) { return a.name == override.attribute; });
+    const auto written =
+        std::find_if(result.arguments.begin(), result.arguments.end(),
+                     [&](const Argument& a) { return a.name == override.attribute; });
     if (written != result.arguments.end()) {
       written->text = override.text;
     } else {
@@ -40,10 +41,10 @@ void DiagramBuilder::CheckEveryOverrideApplied(const DiagramSpec& diagram) const
     if (override.applied) continue;
     std::vector<std::string> names;
     for (const BlockInstance& instance : instances_) names.push_back(instance.full_name);
-    throw Error(diagram.origin, "--set " + override.instance + "." + override.attribute + "=" +
-                                    override.text + ": diagram '" + diagram.name +
-                                    "' has no block '" + override.instance + "' (its blocks: " +
-                                    JoinNames(names) + ", and the model instances above them)");
+    throw Error(diagram.origin,
+                "--set " + override.instance + "." + override.attribute + "=" + override.text +
+                    ": diagram '" + diagram.name + "' has no block '" + override.instance +
+                    "' (its blocks: " + JoinNames(names) + ", and the model instances above them)");
   }
 }
 

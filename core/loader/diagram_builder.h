@@ -16,8 +16,8 @@
 #include "core/diagram.h"
 #include "core/loader/diagram_source.h"
 #include "core/loader/diagram_spec.h"
-#include "core/loader/loaded_diagram.h"
 #include "core/loader/expression.h"
+#include "core/loader/loaded_diagram.h"
 
 namespace blocksim {
 
@@ -33,8 +33,8 @@ struct InstanceOverride {
 
 class DiagramBuilder {
  public:
-  DiagramBuilder(const DiagramSource& source, const BlockRegistry& registry,
-                 std::uint64_t run_seed, std::vector<InstanceOverride> overrides);
+  DiagramBuilder(const DiagramSource& source, const BlockRegistry& registry, std::uint64_t run_seed,
+                 std::vector<InstanceOverride> overrides);
 
   // The diagram with values from `scope` (its file's parameters); appends every leaf to
   // instances(), depth first in file order. Throws Error for an override that names no

@@ -33,7 +33,7 @@ class DiagramSource {
   DiagramSource() = default;
 
   std::map<std::string, std::shared_ptr<const DiagramSpec>> files_;  // by canonical key
-  std::map<const BlockSpec*, const DiagramSpec*> models_;  // what each model block names
+  std::map<const BlockSpec*, const DiagramSpec*> models_;            // what each model block names
   std::shared_ptr<const DiagramSpec> diagram_;
 };
 

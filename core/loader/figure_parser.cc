@@ -6,8 +6,8 @@
 #include <string_view>
 
 #include "core/base/join_names.h"
-#include "core/loader/element_rules.h"
 #include "core/base/numbers.h"
+#include "core/loader/element_rules.h"
 
 namespace blocksim {
 namespace {
@@ -143,8 +143,7 @@ FigureAxesSpec ParseAxes(const XmlElement& element, const FigureSpec& figure) {
     axes.xlim = PlainRange(element, "xlim", *xlim);
   if (const std::string* ylim = element.Find("ylim"))
     axes.ylim = PlainRange(element, "ylim", *ylim);
-  axes.legend =
-      OneOf(element, "legend", "best", IsLegend, "'none' or one of " + Join(kCorners));
+  axes.legend = OneOf(element, "legend", "best", IsLegend, "'none' or one of " + Join(kCorners));
   for (const XmlElement& child : element.children) {
     if (child.name == "line") {
       axes.lines.push_back(ParseLine(child));

@@ -10,8 +10,8 @@
 #include <utility>
 #include <vector>
 
-#include "core/diagram.h"
 #include "core/base/errors.h"
+#include "core/diagram.h"
 #include "core/loader/figure_spec.h"
 #include "core/parameters.h"
 #include "core/simulator_config.h"

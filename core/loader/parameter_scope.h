@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "core/loader/diagram_spec.h"
-#include "core/loader/loaded_diagram.h"
 #include "core/loader/expression.h"
+#include "core/loader/loaded_diagram.h"
 
 namespace blocksim {
 

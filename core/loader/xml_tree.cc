@@ -1,11 +1,10 @@
 #include "core/loader/xml_tree.h"
 
-#include <pugixml.hpp>
-
 #include <algorithm>
 #include <cctype>
 #include <cstdio>
 #include <cstring>
+#include <pugixml.hpp>
 #include <utility>
 
 namespace blocksim {

@@ -16,7 +16,8 @@ namespace blocksim {
 namespace {
 
 DiagramGraph Fig4Graph(int depth) {
-  const LoadedFile loaded_file = LoadDiagram(SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks());
+  const LoadedFile loaded_file =
+      LoadDiagram(SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks());
   return BuildDiagramGraph(loaded_file, StandardBlocks(), depth);
 }
 

@@ -81,8 +81,8 @@ TEST(CompileErrors, WidthMismatchNamesBothPortsAndWidths) {
   AddBlock(d, "v", "Constant", {{"value", std::vector<double>{1, 2, 3}}});
   AddBlock(d, "g", "Gain");
   d.Connect("v.y", "g.u", {"top.xml:4:2"});
-  ExpectCompileError(std::move(d), {"top.xml:4:2", "width mismatch", "'v.y' has width 3",
-                                    "'g.u' has width 1"});
+  ExpectCompileError(std::move(d),
+                     {"top.xml:4:2", "width mismatch", "'v.y' has width 3", "'g.u' has width 1"});
 }
 
 TEST(CompileErrors, UnitMismatchNamesBothUnits) {
@@ -175,8 +175,10 @@ TEST(Subsystems, FlattenWithFullNamesAndResolveOutportAliases) {
 TEST(Subsystems, UnconnectedInportIsNamed) {
   Diagram d("top");
   d.AddSubsystem("ctrl", Controller(), {"top.xml:5:3"});
-  ExpectCompileError(std::move(d), {"top.xml:5:3", "inport 'r' of subsystem 'ctrl' is not "
-                                    "connected", "ctrl/k.u"});
+  ExpectCompileError(std::move(d), {"top.xml:5:3",
+                                    "inport 'r' of subsystem 'ctrl' is not "
+                                    "connected",
+                                    "ctrl/k.u"});
 }
 
 TEST(Subsystems, UnknownOutportListsTheSubsystemsOutports) {

@@ -54,8 +54,8 @@ std::vector<double> SwitchTimes(const SignalLog& log, const std::string& column)
 }
 
 TEST(ZeroCrossings, RelaySwitchesAreLocatedToOneNanosecond) {
-  const auto result = RunDiagram(RelayOscillator(), Adaptive(12.0),
-                                 {{"relay.y", -1, "relay"}, {"x.y", -1, "x"}});
+  const auto result =
+      RunDiagram(RelayOscillator(), Adaptive(12.0), {{"relay.y", -1, "relay"}, {"x.y", -1, "x"}});
   const std::vector<double> switches = SwitchTimes(result.log, "relay");
   ASSERT_EQ(switches.size(), 4u);  // (2k + 1) sqrt(2) for k = 0..3; 9 sqrt(2) > 12
   for (size_t k = 0; k < switches.size(); ++k) {

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "core/block_registry.h"
 #include "core/base/numbers.h"
+#include "core/block_registry.h"
 
 namespace blocksim {
 namespace {
@@ -41,8 +41,8 @@ class Probe final : public Block {
 
 BlockRegistry ProbeRegistry() {
   BlockRegistry registry;
-  registry.Add(DescribeBlock<Probe>(ProbeTable(), BlockCategory::kSources, "a test block",
-                                    "y = 0", {{"gain", 1.0}}));
+  registry.Add(DescribeBlock<Probe>(ProbeTable(), BlockCategory::kSources, "a test block", "y = 0",
+                                    {{"gain", 1.0}}));
   return registry;
 }
 
@@ -82,9 +82,10 @@ TEST(ParameterTable, SpecsComeFromTheTableAndTheStructsDefaults) {
 
 TEST(ParameterTable, ReadsEveryKindAndWritesThemBack) {
   const Parameters complete = BlockRegistry::Complete(
-      *ProbeRegistry().Find("Probe"),
-      {{"gain", 2.5}, {"c", std::vector<double>{3}}, {"mode", std::string("slow")},
-       {"seed", std::uint64_t{18446744073709551615ull}}});
+      *ProbeRegistry().Find("Probe"), {{"gain", 2.5},
+                                       {"c", std::vector<double>{3}},
+                                       {"mode", std::string("slow")},
+                                       {"seed", std::uint64_t{18446744073709551615ull}}});
   const ProbeSettings s = ProbeTable().Read(complete);
   EXPECT_EQ(s.gain, 2.5);
   EXPECT_EQ(s.c, (std::vector<double>{3}));

@@ -1,5 +1,7 @@
 // The CSV: a header of names, every value back to the same double, and no partial file.
 
+#include "core/signal_log.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
 #include "core/base/numbers.h"
-#include "core/signal_log.h"
 
 namespace blocksim {
 namespace {

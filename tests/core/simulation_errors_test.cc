@@ -15,7 +15,9 @@ using testing::AddBlock;
 // y = 1 / (t0 - t): finite before t0, infinite at it.
 class Pole final : public Block {
  public:
-  explicit Pole(double t0) : Block("Pole"), t0_(t0) { DeclareOutput("y", 1, "", Feedthrough::None()); }
+  explicit Pole(double t0) : Block("Pole"), t0_(t0) {
+    DeclareOutput("y", 1, "", Feedthrough::None());
+  }
   void CalcOutput(int, const Context& context, VectorRef y) const override {
     y[0] = context.time() >= t0_ ? std::numeric_limits<double>::infinity()
                                  : 1 / (t0_ - context.time());
@@ -63,10 +65,10 @@ TEST(SimulationErrors, StepSizeUnderflowNamesTheFastestState) {
   Diagram d("blowup");
   d.Add<Blowup>("runaway");
   CompiledModel model = CompiledModel::Compile(std::move(d));
-  Simulator simulator(model,
-                      SimulatorConfig{.solver = "dopri5", .stop = 2.0, .step = 1e-3,
-                                      .rtol = 1e-8, .atol = 1e-10},
-                      {});
+  Simulator simulator(
+      model,
+      SimulatorConfig{.solver = "dopri5", .stop = 2.0, .step = 1e-3, .rtol = 1e-8, .atol = 1e-10},
+      {});
   try {
     simulator.Run();
     FAIL() << "expected a simulation error";

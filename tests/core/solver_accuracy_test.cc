@@ -76,8 +76,8 @@ TEST_P(EverySolver, DecayMatchesExp) {
 TEST_P(EverySolver, OscillatorMatchesCosAndSin) {
   const SolverCase& c = GetParam();
   const double stop = 2 * M_PI;
-  const auto result =
-      RunDiagram(Oscillator(), Config(c.solver, stop, c.step), {{"x.y", -1, "x"}, {"v.y", -1, "v"}});
+  const auto result = RunDiagram(Oscillator(), Config(c.solver, stop, c.step),
+                                 {{"x.y", -1, "x"}, {"v.y", -1, "v"}});
   EXPECT_DOUBLE_EQ(result.log.times().back(), stop);
   EXPECT_NEAR(FinalValue(result.log, "x"), std::cos(stop), 4 * c.bound);
   EXPECT_NEAR(FinalValue(result.log, "v"), -std::sin(stop), 4 * c.bound);

@@ -13,8 +13,8 @@
 
 #include "apps/figure_builder.h"
 #include "blocks/standard_blocks.h"
-#include "core/compiled_model.h"
 #include "core/base/errors.h"
+#include "core/compiled_model.h"
 #include "core/loader/diagram_loader.h"
 #include "core/run_state.h"
 #include "core/simulator.h"

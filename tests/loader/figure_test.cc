@@ -6,7 +6,8 @@ namespace blocksim::loader_test {
 namespace {
 
 TEST(FigureTest, ReadsFiguresAxesLinesAndInsets) {
-  const LoadedDiagram loaded = Load(SourceDir() + "/tests/loader/data/diagrams/cascade_step.xml").loaded;
+  const LoadedDiagram loaded =
+      Load(SourceDir() + "/tests/loader/data/diagrams/cascade_step.xml").loaded;
   ASSERT_EQ(loaded.figures.size(), 1u);
   const FigureSpec& figure = loaded.figures[0];
   EXPECT_EQ(figure.file, "cascade_step.png");

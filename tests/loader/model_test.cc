@@ -308,15 +308,24 @@ TEST(ModelTest, AnInstanceOverrideIsEvaluatedWhereTheInstanceIsWritten) {
 }
 
 TEST(ModelTest, AnOverrideThatNamesNothingSaysWhatExists) {
-  EXPECT_TRUE(FailsAt([] { LoadCascade({{"plant/stage9.k", "1"}}); },
-                      SourceDir() + "/" + kDiagramPath + ":4:1",
-                      {"--set plant/stage9.k=1", "no block 'plant/stage9'", "plant/stage1/x"}));
-  EXPECT_TRUE(FailsAt([] { LoadCascade({{"plant.nothing", "1"}}); },
-                      SourceDir() + "/" + kDiagramPath + ":12:5",
-                      {"model 'cascade'", "has no parameter 'nothing'", "tau1, tau2"}));
-  EXPECT_TRUE(FailsAt([] { LoadCascade({{"plant/stage1/x.nothing", "1"}}); },
-                      SourceDir() + "/" + kModelPath + ":16:5",
-                      {"block 'plant/stage1/x'", "has no parameter 'nothing'"}));
+  EXPECT_TRUE(FailsAt(
+      [] {
+        LoadCascade({{"plant/stage9.k", "1"}});
+      },
+      SourceDir() + "/" + kDiagramPath + ":4:1",
+      {"--set plant/stage9.k=1", "no block 'plant/stage9'", "plant/stage1/x"}));
+  EXPECT_TRUE(FailsAt(
+      [] {
+        LoadCascade({{"plant.nothing", "1"}});
+      },
+      SourceDir() + "/" + kDiagramPath + ":12:5",
+      {"model 'cascade'", "has no parameter 'nothing'", "tau1, tau2"}));
+  EXPECT_TRUE(FailsAt(
+      [] {
+        LoadCascade({{"plant/stage1/x.nothing", "1"}});
+      },
+      SourceDir() + "/" + kModelPath + ":16:5",
+      {"block 'plant/stage1/x'", "has no parameter 'nothing'"}));
 }
 
 }  // namespace

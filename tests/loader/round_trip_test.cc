@@ -104,9 +104,7 @@ void ExpectSameTree(const Diagram& loaded, const Diagram& built) {
 
 std::string DataDiagram() { return SourceDir() + "/tests/loader/data/diagrams/cascade_step.xml"; }
 
-TEST(RoundTripTest, SameDiagramTree) {
-  ExpectSameTree(Load(DataDiagram()).diagram, CascadeStep());
-}
+TEST(RoundTripTest, SameDiagramTree) { ExpectSameTree(Load(DataDiagram()).diagram, CascadeStep()); }
 
 TEST(RoundTripTest, SameCompiledModel) {
   LoadedFile file = Load(DataDiagram());

@@ -16,7 +16,7 @@ namespace {
 TEST(PaperAllocations, NoneDuringTheNoisyDisturbanceRun) {
   const char* root = std::getenv("BLOCKSIM_SOURCE_DIR");
   LoadedFile file = LoadDiagram(std::string(root ? root : ".") + "/diagrams/paper/fig5_noise.xml",
-                  StandardBlocks());
+                                StandardBlocks());
   file.loaded.config.stop = 6.0;  // past the load step at 5 s
   CompiledModel model = CompileLoaded(std::move(file.diagram), file.loaded);
   Simulator simulator(model, file.loaded.config, file.loaded.logs);

@@ -24,7 +24,8 @@ TEST(PaperClaims, NlesoPeaksLessThanLesoInEveryEstimate) {
   EXPECT_NEAR(xhat1_factor, 0.225 / 0.026, 0.25 * 0.225 / 0.026);
   EXPECT_NEAR(xhat2_factor, 13.3 / 3.27, 0.10 * 13.3 / 3.27);
   // xhat3: LESO to -139.6 while NLESO "did not peak": at least five times smaller here.
-  EXPECT_LT(5 * std::abs(nleso.Min("xhat3", 0, kStartup)), std::abs(leso.Min("xhat3", 0, kStartup)));
+  EXPECT_LT(5 * std::abs(nleso.Min("xhat3", 0, kStartup)),
+            std::abs(leso.Min("xhat3", 0, kStartup)));
 }
 
 TEST(PaperClaims, NlesoControlPeaksLessThanLeso) {
@@ -60,7 +61,8 @@ TEST(PaperClaims, NlesoUndershootsMoreAtTheLoadStep) {
 TEST(PaperClaims, NlesoFiltersMeasurementNoiseBetter) {
   const auto& run = RunPaperDiagram("fig5_noise");
   // Steady state after the load step: the true speed's RMS deviation from the reference.
-  EXPECT_LT(run.RmsDeviation("y_nleso", 1.0, 7.0, 10.0), run.RmsDeviation("y_leso", 1.0, 7.0, 10.0));
+  EXPECT_LT(run.RmsDeviation("y_nleso", 1.0, 7.0, 10.0),
+            run.RmsDeviation("y_leso", 1.0, 7.0, 10.0));
 }
 
 TEST(PaperClaims, BothLoopsTrackTheReferenceWithPerturbedPlants) {

@@ -12,7 +12,9 @@ namespace {
 
 using testing::RunPaperDiagram;
 
-double RelativeDifference(double ours, double paper) { return std::abs(ours - paper) / std::abs(paper); }
+double RelativeDifference(double ours, double paper) {
+  return std::abs(ours - paper) / std::abs(paper);
+}
 
 // The ITAEs depend on the reconstructed SOND (the paper does not give its equations), which
 // moves them by up to about 12 %; within 10 % is what the reconstruction supports.
