@@ -8,6 +8,8 @@ packages=(
   libeigen3-dev libboost-dev libpugixml-dev libmuparser-dev libcli11-dev nlohmann-json3-dev
   libosmesa6-dev libpng-dev libfreetype-dev fonts-dejavu-core libgraphviz-dev graphviz
   libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils
+  # scripts/check-format.sh, which CI runs.
+  clang-format
   # scripts/sanitize.sh and scripts/fuzz.sh: clang 14 with its sanitizer and libFuzzer runtimes,
   # llvm-symbolizer for readable reports, ccache for their rebuilds.
   clang clang-14 libclang-rt-14-dev llvm ccache
