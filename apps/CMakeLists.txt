@@ -6,26 +6,49 @@ configure_file(version.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/apps/version.h
 pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 
 add_library(blocksim_app STATIC
+  band_series.cc
   block_docs.cc
   blocks_command.cc
   cli.cc
   csv_reader.cc
+  csv_text.cc
   diagram_graph.cc
   diagram_labels.cc
   draw_command.cc
+  envelope.cc
   error_report.cc
   feedback_wires.cc
   figure_builder.cc
   graphviz_render.cc
+  histogram.cc
+  kept_signals.cc
   key_parameters.cc
+  merge_command.cc
   metrics.cc
+  name_groups.cc
+  output_directory.cc
   paper_report.cc
   plot_command.cc
   prepared_diagram.cc
   progress_bar.cc
   report_command.cc
   run_command.cc
+  runs_csv.cc
+  shard_manifest.cc
+  slurm_script.cc
+  study_run_overrides.cc
   study_runner.cc
+  sweep_command.cc
+  sweep_figures.cc
+  sweep_interrupt.cc
+  sweep_outputs.cc
+  sweep_plots.cc
+  sweep_progress.cc
+  sweep_report.cc
+  sweep_runs.cc
+  sweep_statistics.cc
+  sweep_summary.cc
+  terminal_line.cc
   validate_command.cc)
 target_include_directories(blocksim_app PUBLIC
   ${PROJECT_SOURCE_DIR}

@@ -1,14 +1,20 @@
 #include "apps/cli.h"
 
 #include <CLI/CLI.hpp>
+#include <charconv>
 #include <cstdint>
 #include <exception>
+#include <optional>
+#include <string_view>
 
 #include "apps/blocks_command.h"
 #include "apps/draw_command.h"
+#include "apps/merge_command.h"
 #include "apps/plot_command.h"
 #include "apps/report_command.h"
 #include "apps/run_command.h"
+#include "apps/slurm_script.h"
+#include "apps/sweep_command.h"
 #include "apps/validate_command.h"
 #include "apps/version.h"
 #include "blocks/standard_blocks.h"
@@ -48,16 +54,41 @@ struct Commands {
   PlotOptions plot;
   DrawOptions draw;
   ReportOptions report;
+  SweepOptions sweep;
+  std::string shard;
+  MergeOptions merge;
+  SlurmOptions slurm;
 };
+
+// -o DIR, the folder a command writes its results into; `what` says where in it.
+void AddOutputDir(CLI::App& command, std::string& dir, const std::string& what) {
+  command.add_option("-o,--output", dir, "Output directory; " + what)
+      ->type_name("DIR")
+      ->capture_default_str();
+}
 
 CLI::App* AddRun(CLI::App& app, Commands& c) {
   CLI::App* run = app.add_subcommand(
       "run", "Simulate diagrams; write signals.csv, metrics.json and figures per diagram");
-  run->add_option("files", c.run.files, "Diagram files (XML)")->required()->type_name("FILE");
-  run->add_option("-o,--output", c.run.output_dir,
-                  "Output directory; each diagram writes into DIR/<diagram name>/")
-      ->type_name("DIR")
-      ->capture_default_str();
+  CLI::Option* files =
+      run->add_option("files", c.run.files, "Diagram files (XML)")->type_name("FILE");
+  CLI::Option* study =
+      run->add_option(
+             "--study", c.run.study,
+             "Instead of FILE: run one run of this study (with --index), as a sweep runs it")
+          ->type_name("STUDY")
+          ->excludes(files);
+  run->add_option("--index", c.run.study_index, "The run of --study to run, from 0")
+      ->type_name("K")
+      ->check(CLI::NonNegativeNumber)
+      ->needs(study);
+  study->needs("--index");
+  run->final_callback([&c] {
+    if (c.run.files.empty() && c.run.study.empty()) {
+      throw CLI::RequiredError("FILE (or --study with --index)");
+    }
+  });
+  AddOutputDir(*run, c.run.output_dir, "each diagram writes into DIR/<diagram name>/");
   run->add_option("--set", c.assignments,
                   "Replace the diagram parameter NAME by the expression VALUE (repeatable)")
       ->type_name("NAME=VALUE")
@@ -77,6 +108,73 @@ CLI::App* AddRun(CLI::App& app, Commands& c) {
       ->check(kSeed);
   run->add_flag("-q,--quiet", c.run.quiet, "Print nothing but errors");
   return run;
+}
+
+// --shard k/N with 0 <= k < N.
+std::optional<ShardChoice> ParseShard(const std::string& text) {
+  const size_t slash = text.find('/');
+  if (slash == std::string::npos) return std::nullopt;
+  ShardChoice shard;
+  const auto read = [](std::string_view digits, int& value) {
+    const auto result = std::from_chars(digits.data(), digits.data() + digits.size(), value);
+    return result.ec == std::errc{} && result.ptr == digits.data() + digits.size();
+  };
+  const std::string_view whole = text;
+  if (!read(whole.substr(0, slash), shard.shard) || !read(whole.substr(slash + 1), shard.shards) ||
+      shard.shard < 0 || shard.shard >= shard.shards) {
+    return std::nullopt;
+  }
+  return shard;
+}
+
+const CLI::Validator kShard(
+    [](std::string& text) -> std::string {
+      return ParseShard(text) ? "" : "expected k/N with 0 <= k < N, got '" + text + "'";
+    },
+    "");
+
+CLI::App* AddSweep(CLI::App& app, Commands& c) {
+  CLI::App* sweep = app.add_subcommand(
+      "sweep", "Run a study's runs on all cores; write runs.csv, summary.json and kept signals");
+  sweep->add_option("study", c.sweep.study, "Study file (XML, docs/study-format.md)")
+      ->required()
+      ->type_name("STUDY");
+  sweep->add_option("-j,--jobs", c.sweep.threads, "Runs at once (default: one per core)")
+      ->type_name("N")
+      ->check(CLI::PositiveNumber);
+  AddOutputDir(*sweep, c.sweep.output_dir, "the study writes into DIR/<study name>/");
+  sweep
+      ->add_option("--shard", c.shard,
+                   "Run only shard k of N (from 0) into DIR/<study name>/shard-k-of-N/, for merge")
+      ->type_name("k/N")
+      ->check(kShard);
+  sweep->add_flag("-q,--quiet", c.sweep.quiet, "Print nothing but errors");
+  return sweep;
+}
+
+// sweep --slurm N [--submit]: instead of running, the batch scripts of a Slurm job array.
+void AddSlurm(CLI::App& sweep, Commands& c) {
+  CLI::Option* slurm =
+      sweep
+          .add_option("--slurm", c.slurm.shards,
+                      "Instead of running: write DIR/<study name>/slurm/sweep.sbatch, a Slurm job "
+                      "array of N shards, and merge.sbatch, which merges them (docs/cluster.md)")
+          ->type_name("N")
+          ->check(CLI::PositiveNumber)
+          ->excludes("--shard");
+  sweep.add_flag("--submit", c.slurm.submit, "Submit both with sbatch, the merge after the array")
+      ->needs(slurm);
+}
+
+CLI::App* AddMerge(CLI::App& app, Commands& c) {
+  CLI::App* merge = app.add_subcommand(
+      "merge", "Join the shard folders of sweep --shard into the files of one whole sweep");
+  merge->add_option("shards", c.merge.shard_dirs, "Shard folders (DIR/<study>/shard-k-of-N)")
+      ->required()
+      ->type_name("SHARD_DIR");
+  AddOutputDir(*merge, c.merge.output_dir, "the merge writes into DIR/<study name>/");
+  merge->add_flag("-q,--quiet", c.merge.quiet, "Print nothing but errors");
+  return merge;
 }
 
 CLI::App* AddValidate(CLI::App& app, Commands& c) {
@@ -140,8 +238,10 @@ CLI::App* AddDraw(CLI::App& app, Commands& c) {
 CLI::App* AddReport(CLI::App& app, Commands& c) {
   CLI::App* report = app.add_subcommand(
       "report", "Write DIR/report.md: a paper's reported numbers beside the runs in DIR");
-  report->add_option("values", c.report.values, "The paper's values (JSON), e.g. "
-                     "diagrams/paper/paper_values.json")
+  report
+      ->add_option("values", c.report.values,
+                   "The paper's values (JSON), e.g. "
+                   "diagrams/paper/paper_values.json")
       ->required()
       ->type_name("FILE");
   report->add_option("-o,--output", c.report.output_dir, "The directory `run -o` wrote")
@@ -176,6 +276,9 @@ int RunBlocksim(const std::vector<std::string>& args, std::ostream& out, std::os
   CLI::App* plot = AddPlot(app, c);
   CLI::App* draw = AddDraw(app, c);
   CLI::App* report = AddReport(app, c);
+  CLI::App* sweep = AddSweep(app, c);
+  AddSlurm(*sweep, c);
+  CLI::App* merge = AddMerge(app, c);
 
   std::vector<const char*> argv = {"blocksim"};
   for (const std::string& arg : args) argv.push_back(arg.c_str());
@@ -199,6 +302,18 @@ int RunBlocksim(const std::vector<std::string>& args, std::ostream& out, std::os
     if (plot->parsed()) return PlotCommand(c.plot, out, err);
     if (draw->parsed()) return DrawCommand(c.draw, registry, out, err);
     if (report->parsed()) return ReportCommand(c.report, out, err);
+    if (sweep->parsed() && c.slurm.shards > 0) {
+      c.slurm.study = c.sweep.study;
+      c.slurm.output_dir = c.sweep.output_dir;
+      if (c.sweep.threads > 0) c.slurm.cpus = c.sweep.threads;
+      return SlurmSweepCommand(c.slurm, out, err);
+    }
+    if (sweep->parsed()) {
+      if (!c.shard.empty()) c.sweep.shard = ParseShard(c.shard);
+      c.sweep.progress = terminal.stderr_is_terminal;
+      return SweepCommand(c.sweep, registry, out, err);
+    }
+    if (merge->parsed()) return MergeCommand(c.merge, out, err);
   } catch (const std::exception& error) {
     err << "blocksim: error: " << error.what() << '\n';
   }

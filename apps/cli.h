@@ -1,6 +1,8 @@
 #pragma once
-// The `blocksim` command line: subcommands run, validate, blocks and plot (CLI11).
-// Exit codes: 0 success, 1 a diagram, run or file error, 2 a usage error.
+// The `blocksim` command line: subcommands run, validate, blocks, plot, draw, report, sweep and
+// merge (CLI11).
+// Exit codes: 0 success, 1 a diagram, run or file error, 2 a usage error; a sweep stopped by a
+// signal, 128 + its number.
 
 #include <ostream>
 #include <string>

@@ -7,14 +7,9 @@
 #include "core/base/numbers.h"
 
 namespace blocksim {
-namespace {
-
-constexpr int kBarWidth = 30;
-
-}  // namespace
 
 ProgressBar::ProgressBar(std::ostream& out, std::string label, double start, double stop)
-    : out_(out), label_(std::move(label)), start_(start), stop_(stop) {}
+    : line_(out), label_(std::move(label)), start_(start), stop_(stop) {}
 
 void ProgressBar::Update(double time) {
   const double fraction =
@@ -24,20 +19,13 @@ void ProgressBar::Update(double time) {
   shown_percent_ = percent;
   const int filled = percent * kBarWidth / 100;
   char numbers[96];
-  std::snprintf(numbers, sizeof numbers, "] %3d%%  t = %.3g s of %s s", percent, time,
+  std::snprintf(numbers, sizeof numbers, " %3d%%  t = %.3g s of %s s", percent, time,
                 FormatNumber(stop_).c_str());
-  const std::string line =
-      label_ + " [" + std::string(filled, '#') + std::string(kBarWidth - filled, '-') + numbers;
-  out_ << '\r' << line;
-  if (line.size() < drawn_width_) out_ << std::string(drawn_width_ - line.size(), ' ');
-  out_ << std::flush;
-  drawn_width_ = std::max(drawn_width_, line.size());
+  line_.Draw(label_ + " " + Bar(filled) + numbers);
 }
 
 void ProgressBar::Clear() {
-  if (drawn_width_ == 0) return;
-  out_ << '\r' << std::string(drawn_width_, ' ') << '\r' << std::flush;
-  drawn_width_ = 0;
+  line_.Clear();
   shown_percent_ = -1;
 }
 

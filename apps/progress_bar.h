@@ -6,6 +6,8 @@
 #include <ostream>
 #include <string>
 
+#include "apps/terminal_line.h"
+
 namespace blocksim {
 
 class ProgressBar {
@@ -20,12 +22,11 @@ class ProgressBar {
   void Clear();
 
  private:
-  std::ostream& out_;
+  TerminalLine line_;
   std::string label_;
   double start_;
   double stop_;
   int shown_percent_ = -1;
-  size_t drawn_width_ = 0;
 };
 
 }  // namespace blocksim

@@ -10,21 +10,19 @@
 #include "apps/error_report.h"
 #include "apps/figure_builder.h"
 #include "apps/metrics.h"
+#include "apps/output_directory.h"
 #include "apps/prepared_diagram.h"
 #include "apps/progress_bar.h"
+#include "apps/study_run_overrides.h"
 #include "core/base/errors.h"
+#include "core/loader/study_parser.h"
+#include "core/study/study_runs.h"
 #include "renderer/render.h"
 
 namespace blocksim {
 namespace {
 
 namespace fs = std::filesystem;
-
-void CreateDirectories(const fs::path& dir) {
-  std::error_code error;
-  fs::create_directories(dir, error);
-  if (error) throw Error({dir.string()}, "cannot create the output directory: " + error.message());
-}
 
 RunOutcome Simulate(Simulator& simulator, const std::string& file, const std::string& name,
                     bool progress, std::ostream& err) {
@@ -60,16 +58,15 @@ void RemoveFigures(const std::vector<FigureSpec>& figures, const fs::path& dir) 
 void WriteOutputs(const PreparedDiagram& prepared, const RunOutcome& outcome, const fs::path& dir) {
   const Simulator& simulator = prepared.simulator();
   simulator.log().WriteCsv((dir / "signals.csv").string());
-  WriteMetrics(
-      MetricsJson(prepared.loaded(), prepared.model(), simulator, outcome),
-      (dir / "metrics.json").string());
+  WriteMetrics(MetricsJson(prepared.loaded(), prepared.model(), simulator, outcome),
+               (dir / "metrics.json").string());
   if (!outcome.error.empty()) {
     RemoveFigures(prepared.loaded().figures, dir);
     return;
   }
   for (const FigureSpec& spec : prepared.loaded().figures) {
     const fs::path path = dir / spec.file;
-    CreateDirectories(path.parent_path());
+    CreateOutputDirectory(path.parent_path());
     renderer::RenderPng(BuildFigure(spec, simulator.log()), path.string());
   }
 }
@@ -93,7 +90,7 @@ bool RunFile(const std::string& file, const RunOptions& options, const BlockRegi
                               "'; their outputs would overwrite each other");
     }
     const fs::path dir = fs::path(options.output_dir) / name;
-    CreateDirectories(dir);
+    CreateOutputDirectory(dir);
     const RunOutcome outcome =
         Simulate(prepared.simulator(), file, name, options.progress && !options.quiet, err);
     WriteOutputs(prepared, outcome, dir);
@@ -109,10 +106,31 @@ bool RunFile(const std::string& file, const RunOptions& options, const BlockRegi
   }
 }
 
+// `options` for the run of its study that it names: the study's diagram, with the run's values and
+// seeds.
+RunOptions StudyRunOptions(const RunOptions& options) {
+  const StudyDefinition study = ParseStudy(XmlSource::Read(options.study)).definition;
+  RunOptions run = options;
+  run.study.clear();
+  run.files = {study.diagram};
+  run.load = StudyRunLoadOptions(StudyRun(study, options.study_index), options.load);
+  return run;
+}
+
 }  // namespace
 
 int RunCommand(const RunOptions& options, const BlockRegistry& registry, std::ostream& out,
                std::ostream& err) {
+  if (!options.study.empty()) {
+    RunOptions run;
+    try {
+      run = StudyRunOptions(options);
+    } catch (const std::exception& error) {
+      err << ErrorReport(error, options.study) << '\n';
+      return 1;
+    }
+    return RunCommand(run, registry, out, err);
+  }
   std::set<std::string> names;
   bool ok = true;
   for (const std::string& file : options.files) {

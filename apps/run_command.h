@@ -15,14 +15,18 @@ namespace blocksim {
 
 struct RunOptions {
   std::vector<std::string> files;
+  // With a study file: instead of `files`, run `study_index` of the study, a run of its diagram
+  // with the run's values and seeds (before `load`'s own --set and --seed, which still win).
+  std::string study;
+  int study_index = 0;
   std::string output_dir = "out";
-  LoadOptions load;  // --set, --seed, --solver, --stop, --step
+  LoadOptions load;       // --set, --seed, --solver, --stop, --step
   bool quiet = false;     // print nothing but errors
   bool progress = false;  // draw a progress bar on `err` (unless quiet)
 };
 
-// Runs every file (a failing one does not stop the others); prints a one-line summary per
-// diagram to `out` unless quiet. Returns 1 if any diagram failed.
+// Runs every file, or the study's run (a failing one does not stop the others); prints a
+// one-line summary per diagram to `out` unless quiet. Returns 1 if any diagram failed.
 int RunCommand(const RunOptions& options, const BlockRegistry& registry, std::ostream& out,
                std::ostream& err);
 

@@ -66,11 +66,12 @@ StudyRunner::StudyRunner(const DiagramSource& source, const BlockRegistry& regis
       loaded_(std::move(file.loaded)),
       model_(CompileLoaded(std::move(file.diagram), loaded_)) {}
 
-StudyRunResult StudyRunner::Run(
-    const std::vector<std::pair<std::string, std::string>>& overrides) const {
+StudyRunResult StudyRunner::Run(const std::vector<std::pair<std::string, std::string>>& overrides,
+                                std::optional<std::uint64_t> seed) const {
   StudyRunResult result;
   LoadOptions options = base_;
   options.overrides.insert(options.overrides.end(), overrides.begin(), overrides.end());
+  if (seed) options.seed = seed;
   try {
     LoadedFile file = LoadDiagram(source_, registry_, options);
     Simulator shared(model_, file.loaded.config, file.loaded.logs);

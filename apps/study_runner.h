@@ -6,6 +6,7 @@
 // an order) cannot share the layout: it gets a compile of its own, and says so.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,8 +26,8 @@ struct StudyRunResult {
   RunStats stats;
   // The final value of every performance index (CompiledModel::PerformanceIndices), in order.
   std::vector<std::pair<std::string, double>> indices;
-  SignalLog log{{}};           // the diagram's logged signals
-  bool recompiled = false;     // a structural parameter differed from the base: own compile
+  SignalLog log{{}};        // the diagram's logged signals
+  bool recompiled = false;  // a structural parameter differed from the base: own compile
 
   bool ok() const { return error.empty(); }
 };
@@ -39,10 +40,11 @@ class StudyRunner {
   const CompiledModel& model() const { return model_; }
   const LoadedDiagram& loaded() const { return loaded_; }
 
-  // One run with `overrides` after the base ones. A load or simulation error is reported in the
-  // result, not thrown, so one failing run does not stop a study. Safe to call from several
-  // threads at once.
-  StudyRunResult Run(const std::vector<std::pair<std::string, std::string>>& overrides) const;
+  // One run with `overrides` after the base ones and, if given, `seed` as its run seed (as
+  // --seed). A load or simulation error is reported in the result, not thrown, so one failing
+  // run does not stop a study. Safe to call from several threads at once.
+  StudyRunResult Run(const std::vector<std::pair<std::string, std::string>>& overrides,
+                     std::optional<std::uint64_t> seed = std::nullopt) const;
 
  private:
   StudyRunner(const DiagramSource& source, const BlockRegistry& registry, LoadOptions base,

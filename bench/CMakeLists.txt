@@ -9,3 +9,8 @@ target_link_libraries(blocksim_bench_simulation PRIVATE blocksim::loader blocksi
 target_compile_definitions(blocksim_bench_simulation PRIVATE
                            BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 blocksim_warnings(blocksim_bench_simulation)
+
+add_executable(blocksim_bench_sweep sweep_bench.cc)
+target_link_libraries(blocksim_bench_sweep PRIVATE blocksim_app benchmark::benchmark)
+target_compile_definitions(blocksim_bench_sweep PRIVATE BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+blocksim_warnings(blocksim_bench_sweep)

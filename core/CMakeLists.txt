@@ -22,4 +22,5 @@ blocksim_library(NAME core
   DEPS blocksim::base Eigen3::Eigen Boost::headers)
 # Boost 1.74's uBLAS, which rosenbrock4 needs, does not compile as C++20.
 set_source_files_properties(simulator_rosenbrock4.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")
+add_subdirectory(study)
 add_subdirectory(loader)

@@ -15,7 +15,9 @@ blocksim_library(NAME loader
     seed.cc
     simulation_settings.cc
     spec_parser.cc
+    study_parser.cc
+    study_spec.cc
     xml_source.cc
     xml_tree.cc
-  DEPS blocksim::core
+  DEPS blocksim::core blocksim::study
   PRIVATE_DEPS pugixml::pugixml PkgConfig::MUPARSER)

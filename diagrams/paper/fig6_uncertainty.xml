@@ -2,7 +2,9 @@
 <!-- Figure 6: parameter uncertainty. The perturbed plant has J = J(1 - 0.2), b = b(1 - 0.4) and
      R = R(1 - 0.5) (delta = -1, Delta_J = 0.2, Delta_b = 0.4, Delta_R = 0.5); the controllers
      keep the nominal b0 and their gains. Each controller drives a nominal and a perturbed motor.
-     No load step here (T_ext = 0); setting T_ext to 2 adds the 5 s step of Figure 4. -->
+     No load step here (T_ext = 0); setting T_ext to 2 adds the 5 s step of Figure 4.
+     Delta_L, Delta_K (Kt and Kb together) and Delta_Fc perturb the rest of the motor the same
+     way; they are 0 here, and studies/paper/plant_uncertainty.xml draws all six. -->
 <diagram name="fig6_uncertainty">
   <parameters>
     <parameter name="omega0" value="35" unit="rad/s"/>
@@ -11,9 +13,16 @@
     <parameter name="J_nominal" value="0.2752" unit="kg*m^2"/>
     <parameter name="b_nominal" value="0.3922" unit="N*m*s/rad"/>
     <parameter name="R_nominal" value="0.1557" unit="Ohm"/>
+    <parameter name="L_nominal" value="0.82" unit="H"/>
+    <parameter name="Kt_nominal" value="1.1882" unit="N*m/A"/>
+    <parameter name="Kb_nominal" value="1.185" unit="V*s/rad"/>
+    <parameter name="Fc_nominal" value="1" unit="N*m"/>
     <parameter name="Delta_J" value="0.2"/>
     <parameter name="Delta_b" value="0.4"/>
     <parameter name="Delta_R" value="0.5"/>
+    <parameter name="Delta_L" value="0"/>
+    <parameter name="Delta_K" value="0"/>
+    <parameter name="Delta_Fc" value="0"/>
     <parameter name="delta" value="-1"/>
     <parameter name="b0_nominal" value="1.1882/(0.82*J_nominal*3)"/>
   </parameters>
@@ -25,12 +34,14 @@
     <block name="nleso_drive" type="model" src="../../models/pmdc_drive.xml"/>
     <block name="nleso_perturbed" type="model" src="../../models/eadrc_nleso.xml" omega0="omega0"/>
     <block name="nleso_perturbed_drive" type="model" src="../../models/pmdc_drive.xml"
-           J="J_nominal*(1 + Delta_J*delta)" b="b_nominal*(1 + Delta_b*delta)" R="R_nominal*(1 + Delta_R*delta)" b0="b0_nominal"/>
+           J="J_nominal*(1 + Delta_J*delta)" b="b_nominal*(1 + Delta_b*delta)" R="R_nominal*(1 + Delta_R*delta)"
+           L="L_nominal*(1 + Delta_L*delta)" Kt="Kt_nominal*(1 + Delta_K*delta)" Kb="Kb_nominal*(1 + Delta_K*delta)" Fc="Fc_nominal*(1 + Delta_Fc*delta)" b0="b0_nominal"/>
     <block name="leso" type="model" src="../../models/eadrc_leso.xml" omega0="omega0"/>
     <block name="leso_drive" type="model" src="../../models/pmdc_drive.xml"/>
     <block name="leso_perturbed" type="model" src="../../models/eadrc_leso.xml" omega0="omega0"/>
     <block name="leso_perturbed_drive" type="model" src="../../models/pmdc_drive.xml"
-           J="J_nominal*(1 + Delta_J*delta)" b="b_nominal*(1 + Delta_b*delta)" R="R_nominal*(1 + Delta_R*delta)" b0="b0_nominal"/>
+           J="J_nominal*(1 + Delta_J*delta)" b="b_nominal*(1 + Delta_b*delta)" R="R_nominal*(1 + Delta_R*delta)"
+           L="L_nominal*(1 + Delta_L*delta)" Kt="Kt_nominal*(1 + Delta_K*delta)" Kb="Kb_nominal*(1 + Delta_K*delta)" Fc="Fc_nominal*(1 + Delta_Fc*delta)" b0="b0_nominal"/>
     <block name="itae_nleso" type="Itae"/>
     <block name="itae_nleso_perturbed" type="Itae"/>
     <block name="itae_leso" type="Itae"/>

@@ -9,11 +9,28 @@ blocksim_test(NAME cli_tests
     diagram_graph_test.cc
     draw_test.cc
     feedback_wires_test.cc
+    merge_test.cc
     metrics_test.cc
     plot_test.cc
     progress_bar_test.cc
     run_test.cc
+    runs_csv_test.cc
+    slurm_script_test.cc
     study_runner_test.cc
+    sweep_interrupt_test.cc
+    sweep_progress_test.cc
+    sweep_summary_test.cc
+    sweep_test.cc
   DEPS blocksim_app PNG::PNG Threads::Threads)
 target_compile_definitions(cli_tests PRIVATE BLOCKSIM_EXE="$<TARGET_FILE:blocksim>")
 add_dependencies(cli_tests blocksim)
+
+# The figures of a sweep and their statistics, from runs built in the tests (no simulation).
+blocksim_test(NAME sweep_figures_tests
+  SOURCES
+    band_series_test.cc
+    envelope_test.cc
+    histogram_test.cc
+    name_groups_test.cc
+    sweep_figures_test.cc
+  DEPS blocksim_app)
