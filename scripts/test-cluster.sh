@@ -48,11 +48,7 @@ rm -f "$cluster"/log/*
 daemons=()
 slurmctld_pid=""
 work=""
-# Whether slurmctld runs (a signal to the whole process group may have ended it: a zombie).
-controller_runs() {
-  local state
-  [ -n "$slurmctld_pid" ] && state=$(ps -o stat= -p "$slurmctld_pid") && [ "${state:0:1}" != Z ]
-}
+controller_runs() { [ -n "$slurmctld_pid" ] && kill -0 "$slurmctld_pid" 2> /dev/null; }
 stop() {
   local status=$? pid
   trap '' INT TERM # the clean-up is not to be cut short
@@ -174,11 +170,13 @@ EOF
 
 # --- The daemons, in the foreground of background jobs so that their pids are known, logging
 # to stderr (from their first message on, a bad configuration included); -c: no jobs from an
-# earlier run.
-slurmctld -D -c > "$cluster/log/slurmctld.log" 2>&1 &
+# earlier run. Each in a session of its own, so that a signal to this script's process group
+# (Ctrl-C, a CI time-out) reaches only the script, whose stop() cancels the jobs before it ends
+# the daemons.
+setsid slurmctld -D -c > "$cluster/log/slurmctld.log" 2>&1 &
 slurmctld_pid=$!
 daemons+=($!)
-slurmd -D > "$cluster/log/slurmd.log" 2>&1 &
+setsid slurmd -D > "$cluster/log/slurmd.log" 2>&1 &
 daemons+=($!)
 node_idle() { [ "$(sinfo -h -N -o %t 2> /dev/null)" = idle ]; }
 wait_for "idle node in sinfo" node_idle
