@@ -2,8 +2,9 @@
 # A real Slurm run of a study: sets up a one-node Slurm cluster on this machine (Debian's
 # slurm-wlm and munge), runs tests/cluster/tiny_sweep.xml once locally with `blocksim sweep` and
 # twice as a 3-task job array with its merge job (by `sweep --slurm 3 --submit`, and by the
-# submit line `sweep --slurm 3` prints, as docs/cluster.md shows both), and checks that each gives
-# the local run's runs.csv, summary.json and kept signals byte for byte.
+# submit line `sweep --slurm 3` prints, as docs/cluster.md shows both), then one shard again with
+# the merge after it, and checks that each merge gives the local run's files (runs.csv,
+# summary.json, kept signals, figures) byte for byte.
 #
 # Run as root on Debian 12; it can be run again. It installs the packages when missing, starts
 # munged (unless one runs), slurmctld and slurmd directly (no systemd: this runs in containers)
@@ -43,9 +44,10 @@ export SLURM_CONF=$cluster/slurm.conf
 mkdir -p "$cluster/slurmctld" "$cluster/slurmd" "$cluster/log"
 rm -f "$cluster"/log/*
 
-# What this run started, for stop() to end: daemon pids (slurmctld's also on its own), and a
-# scratch folder.
+# What this run started, for stop() to end: daemon pids and names (slurmctld's pid also on its
+# own), and a scratch folder.
 daemons=()
+names=()
 slurmctld_pid=""
 work=""
 controller_runs() { [ -n "$slurmctld_pid" ] && kill -0 "$slurmctld_pid" 2> /dev/null; }
@@ -74,10 +76,13 @@ trap 'exit 143' TERM
 wait_for() {
   local what=$1
   shift
-  local deadline=$((SECONDS + timeout_s)) pid
+  local deadline=$((SECONDS + timeout_s)) i
   until "$@"; do
-    for pid in "${daemons[@]}"; do
-      kill -0 "$pid" 2> /dev/null || { show_logs; fail "$(ps -o comm= -p "$pid" || echo "daemon $pid") exited while waiting for $what"; }
+    for i in "${!daemons[@]}"; do
+      if ! kill -0 "${daemons[i]}" 2> /dev/null; then
+        show_logs
+        fail "${names[i]} exited while waiting for $what"
+      fi
     done
     if [ $SECONDS -ge $deadline ]; then
       show_logs
@@ -117,17 +122,20 @@ if ! munge_works; then
   runuser -u munge -- munged
   wait_for "munged pid file" test -s /run/munge/munged.pid
   daemons+=("$(cat /run/munge/munged.pid)")
+  names+=(munged)
   wait_for "answer from munged" munge_works
 fi
 
 # --- Daemons that an interrupted earlier run left (named by their pid files here, and still
-# running as slurmctld or slurmd) go first, so that this run's start from this configuration.
+# running as slurmctld or slurmd) go first, so that this run's daemons start from this configuration.
 for name in slurmctld slurmd; do
   pidfile=$cluster/$name.pid
   if [ -s "$pidfile" ] && [ "$(cat "/proc/$(cat "$pidfile")/comm" 2> /dev/null)" = "$name" ]; then
     say "stopping the $name an earlier run left"
-    kill "$(cat "$pidfile")"
-    while [ -e "/proc/$(cat "$pidfile")" ]; do sleep 0.1; done
+    pid=$(cat "$pidfile")
+    kill "$pid"
+    for _ in $(seq 100); do [ -e "/proc/$pid" ] || break; sleep 0.1; done
+    [ ! -e "/proc/$pid" ] || fail "the $name an earlier run left (pid $pid) does not stop"
   fi
   rm -f "$pidfile"
 done
@@ -176,8 +184,10 @@ EOF
 setsid slurmctld -D -c > "$cluster/log/slurmctld.log" 2>&1 &
 slurmctld_pid=$!
 daemons+=($!)
+names+=(slurmctld)
 setsid slurmd -D > "$cluster/log/slurmd.log" 2>&1 &
 daemons+=($!)
+names+=(slurmd)
 node_idle() { [ "$(sinfo -h -N -o %t 2> /dev/null)" = idle ]; }
 wait_for "idle node in sinfo" node_idle
 say "cluster up: node $host idle, $(nproc) CPUs ($((SECONDS - started_at)) s)"
