@@ -19,6 +19,7 @@ void CheckKeptSignals(const Keep& keep, const std::vector<std::string>& logged,
 
 SignalLog KeptSignals(const SignalLog& log, const Keep& keep) {
   if (keep.signals.empty()) return SignalLog({});  // no rows of times without values
+  CheckKeptSignals(keep, log.names(), {});  // a run compiled on its own may log other columns
   std::vector<int> columns;
   for (const std::string& name : keep.signals) columns.push_back(log.FindColumn(name));
   SignalLog kept(keep.signals);

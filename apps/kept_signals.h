@@ -18,7 +18,8 @@ namespace blocksim {
 void CheckKeptSignals(const Keep& keep, const std::vector<std::string>& logged,
                       const Origin& origin);
 
-// The kept columns of `log`, in the order <keep> lists them. Every kept signal must be logged.
+// The kept columns of `log`, in the order <keep> lists them; throws as CheckKeptSignals (without
+// an origin) for one that `log` lacks.
 SignalLog KeptSignals(const SignalLog& log, const Keep& keep);
 
 // dir/signals/run-<index>.csv

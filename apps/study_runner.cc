@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "apps/error_report.h"
+#include "apps/kept_signals.h"
 #include "core/loader/diagram_loader.h"
 
 namespace blocksim {
@@ -39,7 +40,8 @@ bool Tune(const CompiledModel& model, const LoadedDiagram& run, RunState& state)
   return true;
 }
 
-void Simulate(Simulator& simulator, const CompiledModel& model, StudyRunResult& result) {
+void Simulate(Simulator& simulator, const CompiledModel& model, const Keep* keep,
+              StudyRunResult& result) {
   try {
     result.stats = simulator.Run();
   } catch (const std::exception& error) {
@@ -49,7 +51,7 @@ void Simulate(Simulator& simulator, const CompiledModel& model, StudyRunResult& 
   for (const CompiledModel::NamedIndex& index : model.PerformanceIndices()) {
     result.indices.emplace_back(index.name, simulator.SignalValue(index.slot));
   }
-  result.log = simulator.log();
+  result.log = keep ? KeptSignals(simulator.log(), *keep) : simulator.log();
 }
 
 }  // namespace
@@ -67,7 +69,7 @@ StudyRunner::StudyRunner(const DiagramSource& source, const BlockRegistry& regis
       model_(CompileLoaded(std::move(file.diagram), loaded_)) {}
 
 StudyRunResult StudyRunner::Run(const std::vector<std::pair<std::string, std::string>>& overrides,
-                                std::optional<std::uint64_t> seed) const {
+                                std::optional<std::uint64_t> seed, const Keep* keep) const {
   StudyRunResult result;
   LoadOptions options = base_;
   options.overrides.insert(options.overrides.end(), overrides.begin(), overrides.end());
@@ -76,13 +78,13 @@ StudyRunResult StudyRunner::Run(const std::vector<std::pair<std::string, std::st
     LoadedFile file = LoadDiagram(source_, registry_, options);
     Simulator shared(model_, file.loaded.config, file.loaded.logs);
     if (Tune(model_, file.loaded, shared.state())) {
-      Simulate(shared, model_, result);
+      Simulate(shared, model_, keep, result);
       return result;
     }
     result.recompiled = true;
     const CompiledModel own = CompileLoaded(std::move(file.diagram), file.loaded);
     Simulator simulator(own, file.loaded.config, file.loaded.logs);
-    Simulate(simulator, own, result);
+    Simulate(simulator, own, keep, result);
   } catch (const std::exception& error) {
     result.error = ErrorReport(error, source_.diagram().path);
   }

@@ -17,6 +17,7 @@
 #include "core/loader/loaded_diagram.h"
 #include "core/signal_log.h"
 #include "core/simulator.h"
+#include "core/study/study_definition.h"
 
 namespace blocksim {
 
@@ -26,7 +27,7 @@ struct StudyRunResult {
   RunStats stats;
   // The final value of every performance index (CompiledModel::PerformanceIndices), in order.
   std::vector<std::pair<std::string, double>> indices;
-  SignalLog log{{}};        // the diagram's logged signals
+  SignalLog log{{}};        // the diagram's logged signals, or those Run was asked to keep
   bool recompiled = false;  // a structural parameter differed from the base: own compile
 
   bool ok() const { return error.empty(); }
@@ -41,10 +42,13 @@ class StudyRunner {
   const LoadedDiagram& loaded() const { return loaded_; }
 
   // One run with `overrides` after the base ones and, if given, `seed` as its run seed (as
-  // --seed). A load or simulation error is reported in the result, not thrown, so one failing
-  // run does not stop a study. Safe to call from several threads at once.
+  // --seed) and only the signals `keep` selects in its log (kept_signals.h): a study keeping a
+  // few saves copying the whole log, whose fresh pages cost a Figure 4 run about 2 %. A load or
+  // simulation error is reported in the result, not thrown, so one failing run does not stop a
+  // study. Safe to call from several threads at once.
   StudyRunResult Run(const std::vector<std::pair<std::string, std::string>>& overrides,
-                     std::optional<std::uint64_t> seed = std::nullopt) const;
+                     std::optional<std::uint64_t> seed = std::nullopt,
+                     const Keep* keep = nullptr) const;
 
  private:
   StudyRunner(const DiagramSource& source, const BlockRegistry& registry, LoadOptions base,

@@ -8,7 +8,6 @@
 #include <optional>
 #include <thread>
 
-#include "apps/kept_signals.h"
 #include "apps/study_run_overrides.h"
 #include "core/study/study_runs.h"
 
@@ -25,7 +24,8 @@ std::vector<std::string> IndexNames(const StudyRunner& runner) {
 RunRecord RecordRun(const StudyRunner& runner, const StudyDefinition& study, int k) {
   RunRecord record;
   record.point = StudyRun(study, k);
-  StudyRunResult result = runner.Run(StudyRunOverrides(record.point), record.point.run_seed);
+  StudyRunResult result =
+      runner.Run(StudyRunOverrides(record.point), record.point.run_seed, &study.keep);
   record.error = std::move(result.error);
   if (!record.ok()) {
     // A run that failed part-way has indices, but of a run cut short: not comparable.
@@ -36,7 +36,7 @@ RunRecord RecordRun(const StudyRunner& runner, const StudyDefinition& study, int
     return record;
   }
   record.indices = std::move(result.indices);
-  record.signals = KeptSignals(result.log, study.keep);
+  record.signals = std::move(result.log);
   return record;
 }
 

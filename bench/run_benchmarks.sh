@@ -31,8 +31,10 @@ one = 8e3 / medians["BM_SweepFigure4/threads:1/real_time"]["real_time"]
 two = 8e3 / medians["BM_SweepFigure4/threads:2/real_time"]["real_time"]
 print(f"sweep of 8 Figure 4 runs (median wall time): {one:.2f} runs/s on 1 thread, "
       f"{two:.2f} on 2; 2 threads / 1: {two / one:.2f}")
-sweep, lone = medians["BM_SweepRun"]["cpu_time"], medians["BM_LoneRun"]["cpu_time"]
-print(f"sweep run {sweep:.1f} ms / lone run (load + compile + run) {lone:.1f} ms "
-      f"(median CPU time): {sweep / lone:.3f}")
+for arg, what in (("0", "whole"), ("1", "cut to one step")):
+    sweep = medians[f"BM_SweepRun/one_step:{arg}"]["cpu_time"]
+    lone = medians[f"BM_LoneRun/one_step:{arg}"]["cpu_time"]
+    print(f"run {what}: sweep run {sweep:.3g} ms / lone run (load + compile + run) {lone:.3g} ms "
+          f"(median CPU time): {sweep / lone:.3f}")
 PY
 "$build/bench/blocksim_bench_render" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

@@ -1,7 +1,8 @@
 // Sweep speed on the paper's Figure 4: 8 runs with omega0 from 20 to 55 rad/s through one
 // StudyRunner (one compiled model) on 1 and on 2 threads (wall time); and the cost of one
 // sweep run (an instance loaded from the parsed files, tuned into the shared model, run) beside
-// a lone run of the same values as `blocksim run` makes it (files read, loaded, compiled, run).
+// a lone run of the same values as `blocksim run` makes it (files read, loaded, compiled, run),
+// whole and cut to one step: the simulation is the same in both, so what differs is the setup.
 // run_benchmarks.sh prints the ratios of the medians.
 
 #include <benchmark/benchmark.h>
@@ -48,19 +49,26 @@ BENCHMARK(BM_SweepFigure4)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
-// Run 3 of the study (omega0 = 35), both ways.
+// Run 3 of the study (omega0 = 35), both ways: whole (the diagram's 10 s, 1e5 steps), and cut
+// to its first step (argument 1), which leaves the cost of setting the run up.
 constexpr int kRun = 3;
+
+LoadOptions Base(const benchmark::State& state) {
+  LoadOptions options;
+  if (state.range(0) == 1) options.simulation.stop = 1e-4;  // the diagram's step
+  return options;
+}
 
 void BM_SweepRun(benchmark::State& state) {
   const StudyDefinition study = Study();
   const DiagramSource source = DiagramSource::Read(study.diagram);
-  const StudyRunner runner(source, StandardBlocks(), {});
+  const StudyRunner runner(source, StandardBlocks(), Base(state));
   for (auto _ : state) benchmark::DoNotOptimize(RecordRun(runner, study, kRun));
 }
-BENCHMARK(BM_SweepRun)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SweepRun)->ArgName("one_step")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 void BM_LoneRun(benchmark::State& state) {
-  const LoadOptions options = StudyRunLoadOptions(StudyRun(Study(), kRun), {});
+  const LoadOptions options = StudyRunLoadOptions(StudyRun(Study(), kRun), Base(state));
   for (auto _ : state) {
     LoadedFile file = LoadDiagram(Figure4(), StandardBlocks(), options);
     const CompiledModel model = CompileLoaded(std::move(file.diagram), file.loaded);
@@ -68,7 +76,7 @@ void BM_LoneRun(benchmark::State& state) {
     benchmark::DoNotOptimize(simulator.Run());
   }
 }
-BENCHMARK(BM_LoneRun)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoneRun)->ArgName("one_step")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
