@@ -49,7 +49,8 @@ add_library(blocksim_app STATIC
   sweep_statistics.cc
   sweep_summary.cc
   terminal_line.cc
-  validate_command.cc)
+  validate_command.cc
+  varied_parameters.cc)
 target_include_directories(blocksim_app PUBLIC
   ${PROJECT_SOURCE_DIR}
   ${CMAKE_CURRENT_BINARY_DIR}/generated)

@@ -20,6 +20,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The merge starts when every array task has ended, however it ended: a task whose runs failed
+// still wrote its shard (its failures are results), and one that died leaves its shard missing
+// or incomplete, which the merge reports by name. With afterok, one diverging run anywhere
+// would leave the merge pending for ever.
+constexpr std::string_view kMergeDependency = "--dependency=afterany:";
+
 // Refuses what no quoting carries through sbatch: a newline ends a #SBATCH line, and a backslash
 // in a log file name makes Slurm expand none of its %A and %a, so every task would write the same
 // log.
@@ -160,7 +166,8 @@ std::string MergeSbatch(const SlurmSweep& sweep) {
   text << "#!/bin/bash\n"
        << "# blocksim sweep --slurm: merges the " << sweep.shards << " shards of study "
        << sweep.study_name << " (sweep.sbatch) into\n"
-       << "# the results of one whole sweep; submit it with --dependency=afterok:<array job id>.\n"
+       << "# the results of one whole sweep; submit it with " << kMergeDependency
+       << "<array job id>.\n"
        << "#SBATCH --job-name=" << SbatchQuote(sweep.study_name + "-merge") << '\n'
        << "#SBATCH --cpus-per-task=1\n"
        << "#SBATCH --output=" << LogPattern(sweep, "merge-%j.out") << '\n'
@@ -186,8 +193,8 @@ SlurmScripts WriteSlurmScripts(const SlurmSweep& sweep) {
 }
 
 std::string SubmitLine(const SlurmScripts& scripts) {
-  return "jobid=$(sbatch --parsable " + ShellQuote(scripts.sweep.string()) +
-         ") && sbatch --dependency=afterok:\"${jobid%;*}\" " + ShellQuote(scripts.merge.string());
+  return "jobid=$(sbatch --parsable " + ShellQuote(scripts.sweep.string()) + ") && sbatch " +
+         std::string(kMergeDependency) + "\"${jobid%;*}\" " + ShellQuote(scripts.merge.string());
 }
 
 fs::path FindProgram(const std::string& name, const std::string& search_path) {
@@ -210,9 +217,9 @@ SubmittedJobs SubmitSlurmScripts(const fs::path& sbatch, const SlurmScripts& scr
   const std::string program = ShellQuote(sbatch.string()) + " --parsable ";
   SubmittedJobs jobs;
   jobs.sweep = SubmitOne(program + ShellQuote(scripts.sweep.string()), out);
-  jobs.merge = SubmitOne(
-      program + "--dependency=afterok:" + jobs.sweep + " " + ShellQuote(scripts.merge.string()),
-      out);
+  jobs.merge = SubmitOne(program + std::string(kMergeDependency) + jobs.sweep + " " +
+                             ShellQuote(scripts.merge.string()),
+                         out);
   return jobs;
 }
 

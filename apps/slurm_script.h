@@ -44,7 +44,7 @@ struct SlurmScripts {
 SlurmScripts WriteSlurmScripts(const SlurmSweep& sweep);
 
 // One shell line that submits both scripts by hand, the merge after the array:
-//   jobid=$(sbatch --parsable 'sweep.sbatch') && sbatch --dependency=afterok:"${jobid%;*}"
+//   jobid=$(sbatch --parsable 'sweep.sbatch') && sbatch --dependency=afterany:"${jobid%;*}"
 //   'merge.sbatch'
 std::string SubmitLine(const SlurmScripts& scripts);
 
@@ -57,7 +57,7 @@ struct SubmittedJobs {
   std::string merge;  // the merge job's id
 };
 
-// Submits the array with `sbatch --parsable`, then the merge with --dependency=afterok on the
+// Submits the array with `sbatch --parsable`, then the merge with --dependency=afterany on the
 // array, printing each command and the job id it gave to `out`. Throws blocksim::Error when
 // sbatch fails (its own message goes to this process's stderr) or prints no job id.
 SubmittedJobs SubmitSlurmScripts(const std::filesystem::path& sbatch, const SlurmScripts& scripts,

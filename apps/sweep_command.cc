@@ -19,6 +19,7 @@
 #include "apps/sweep_progress.h"
 #include "apps/sweep_report.h"
 #include "apps/sweep_runs.h"
+#include "apps/varied_parameters.h"
 #include "core/loader/diagram_source.h"
 #include "core/loader/study_parser.h"
 #include "core/study/study_runs.h"
@@ -97,6 +98,7 @@ int Sweep(const SweepOptions& options, const BlockRegistry& registry, std::ostre
                                 : RunRange{0, run_count};
   const DiagramSource source = DiagramSource::Read(results.study.diagram);
   const StudyRunner runner(source, registry, {});
+  CheckVariedParameters(spec, source, registry);
   CheckKeptSignals(results.study.keep, LoggedColumns(runner), spec.keep);
   results.diagram = runner.loaded().name;
   results.index_names = IndexNames(runner);

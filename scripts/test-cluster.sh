@@ -170,8 +170,6 @@ MailProg=/bin/true
 MinJobAge=3600
 # A node back after a restart takes jobs again.
 ReturnToService=2
-# A merge whose array failed is cancelled rather than left pending for ever.
-DependencyParameters=kill_invalid_depend
 NodeName=$host NodeAddr=127.0.0.1 CPUs=$(nproc) RealMemory=$memory State=UNKNOWN
 PartitionName=debug Nodes=ALL Default=YES MaxTime=INFINITE State=UP
 EOF
@@ -207,11 +205,12 @@ study="$work/the study/tiny_sweep.xml"
 
 "$blocksim" sweep "$study" -o "$work/local" -q
 
+queue_empty() { [ -z "$(squeue -h -o %i)" ]; }
+
 # Waits for the queue to empty, then checks that Slurm has exactly $1 jobs (array tasks count
 # one each), all completed; otherwise prints their id, name, state and reason, and the logs.
 jobs_completed() {
   local expected=$1 jobs
-  queue_empty() { [ -z "$(squeue -h -o %i)" ]; }
   wait_for "end of the jobs in squeue" queue_empty
   jobs=$(scontrol -o show job |
     sed -E 's/^(JobId=[0-9]+( ArrayJobId=[0-9]+ ArrayTaskId=[0-9]+)?) (JobName=[^ ]+).* (JobState=[A-Z_]+ Reason=[^ ]+).*/\1 \3 \4/')
@@ -239,7 +238,7 @@ same_as_local() {
 # docs/cluster.md shows for passing options), once by the line it prints.
 SBATCH_TIMELIMIT=10 "$blocksim" sweep "$study" --slurm 3 --submit -o "$work/slurm submit" |
   tee "$work/submit.txt"
-grep -q '^submitted job [0-9]*: .*--dependency=afterok:' "$work/submit.txt" ||
+grep -q '^submitted job [0-9]*: .*--dependency=afterany:' "$work/submit.txt" ||
   fail "sweep --slurm --submit submitted no merge job"
 "$blocksim" sweep "$study" --slurm 3 -o "$work/slurm by hand" | tee "$work/by-hand.txt"
 submit_line=$(sed -n '/^submit them with$/{n;p}' "$work/by-hand.txt")
@@ -258,9 +257,26 @@ again="$work/slurm by hand/tiny_sweep"
 find "$again" -mindepth 1 -maxdepth 1 ! -name shard-0-of-3 ! -name shard-2-of-3 ! -name slurm \
   -exec rm -r {} +
 jobid=$(sbatch --parsable --array=1 "$again/slurm/sweep.sbatch")
-sbatch --dependency=afterok:"${jobid%;*}" "$again/slurm/merge.sbatch"
+sbatch --dependency=afterany:"${jobid%;*}" "$again/slurm/merge.sbatch"
 jobs_completed 10
 same_as_local "slurm by hand"
+
+# --- A failed run is a result: its array task exits with 1, and the merge (afterany) still runs,
+# records the failure in the merged runs.csv and exits with 1 itself.
+cp tests/cluster/failing_sweep.xml "$work/the study/"
+"$blocksim" sweep "$work/the study/failing_sweep.xml" --slurm 2 --submit -o "$work/failing" -q
+wait_for "end of the jobs in squeue" queue_empty
+states=$(scontrol -o show job | grep 'JobName=failing_sweep' |
+  sed -E 's/.* (JobName=[^ ]+).* (JobState=[A-Z_]+).*/\1 \2/' | sort)
+expected_states='JobName=failing_sweep JobState=COMPLETED
+JobName=failing_sweep JobState=FAILED
+JobName=failing_sweep-merge JobState=FAILED'
+[ "$states" = "$expected_states" ] || { show_logs; fail "failing sweep: job states $states"; }
+merged="$work/failing/failing_sweep/runs.csv"
+[ "$(cut -d, -f2 "$merged" | sort | uniq -c | tr -s ' ')" = " 1 failed
+ 1 ok
+ 1 status" ] || fail "the merge did not record one failed and one finished run: $(cat "$merged")"
+say "a failed run: its task failed, the merge ran after it and recorded the failure"
 
 runs=$(($(wc -l < "$work/local/tiny_sweep/runs.csv") - 1))
 files=$(find "$work/local/tiny_sweep" -type f | wc -l)

@@ -1,7 +1,13 @@
-# One test executable per area; each folder's CMakeLists.txt declares its own.
-file(GLOB areas LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
-foreach(area ${areas})
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
-endforeach()
+# One test executable per area; each folder's CMakeLists.txt declares its own. tests/support is
+# what several areas share; tests/fuzz builds only with BLOCKSIM_FUZZ (scripts/fuzz.sh);
+# tests/sanitizers and tests/cluster hold the data of scripts/sanitize.sh and
+# scripts/test-cluster.sh.
+add_subdirectory(support)
+add_subdirectory(blocks)
+add_subdirectory(cli)
+add_subdirectory(core)
+add_subdirectory(fuzz)
+add_subdirectory(loader)
+add_subdirectory(paper)
+add_subdirectory(renderer)
+add_subdirectory(study)

@@ -1,8 +1,5 @@
-foreach(area primitives adrc)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    add_subdirectory(${area})
-  endif()
-endforeach()
+add_subdirectory(primitives)
+add_subdirectory(adrc)
 
 # Every registered type at once: checked evaluation from its example, required parameters.
 blocksim_test(NAME all_block_tests SOURCES all_blocks_test.cc DEPS blocksim::blocks)

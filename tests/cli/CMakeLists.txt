@@ -21,7 +21,7 @@ blocksim_test(NAME cli_tests
     sweep_progress_test.cc
     sweep_summary_test.cc
     sweep_test.cc
-  DEPS blocksim_app PNG::PNG Threads::Threads)
+  DEPS blocksim_test_support blocksim_app PNG::PNG Threads::Threads)
 target_compile_definitions(cli_tests PRIVATE BLOCKSIM_EXE="$<TARGET_FILE:blocksim>")
 add_dependencies(cli_tests blocksim)
 
@@ -33,4 +33,4 @@ blocksim_test(NAME sweep_figures_tests
     histogram_test.cc
     name_groups_test.cc
     sweep_figures_test.cc
-  DEPS blocksim_app)
+  DEPS blocksim_test_support blocksim_app)

@@ -22,9 +22,9 @@ class BinaryTest : public ::testing::Test {
     const std::string out = dir_.path() + "/stdout", err = dir_.path() + "/stderr";
     const int status = std::system((command + " >'" + out + "' 2>'" + err + "'").c_str());
     EXPECT_TRUE(WIFEXITED(status)) << command;
-    return {WEXITSTATUS(status), ReadFile(out), ReadFile(err)};
+    return {WEXITSTATUS(status), test_support::ReadFile(out), test_support::ReadFile(err)};
   }
-  TempDir dir_;
+  test_support::ScratchDir dir_;
 };
 
 TEST_F(BinaryTest, ExitCodes) {

@@ -2,12 +2,10 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <fstream>
 #include <regex>
-#include <sstream>
 
 #include "blocks/standard_blocks.h"
+#include "tests/support/source_tree.h"
 
 namespace blocksim {
 namespace {
@@ -110,13 +108,9 @@ TEST(BlockDocsTest, ListingHasEveryRegisteredType) {
 
 // docs/blocks.md is generated; regenerate with `cmake --build <build> --target blocks_doc`.
 TEST(BlockDocsTest, DocsBlocksMdIsUpToDate) {
-  const char* source_dir = std::getenv("BLOCKSIM_SOURCE_DIR");
-  ASSERT_NE(source_dir, nullptr);
-  std::ifstream file(std::string(source_dir) + "/docs/blocks.md", std::ios::binary);
-  ASSERT_TRUE(file) << "docs/blocks.md is missing";
-  std::ostringstream text;
-  text << file.rdbuf();
-  EXPECT_TRUE(text.str() == BlocksMarkdown(StandardBlocks()))
+  const std::string text = test_support::ReadFile(test_support::SourceDir() + "/docs/blocks.md");
+  ASSERT_FALSE(text.empty()) << "docs/blocks.md is missing";
+  EXPECT_TRUE(text == BlocksMarkdown(StandardBlocks()))
       << "docs/blocks.md is stale: run `cmake --build <build dir> --target blocks_doc`";
 }
 

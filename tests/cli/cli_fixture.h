@@ -4,14 +4,15 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-#include <fstream>
+#include <algorithm>
+#include <filesystem>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "apps/cli.h"
-#include "tests/cli/temp_dir.h"
+#include "tests/support/scratch_dir.h"
+#include "tests/support/source_tree.h"
 
 namespace blocksim {
 
@@ -27,20 +28,8 @@ inline CliResult Cli(const std::vector<std::string>& args, Terminal terminal = {
   return {code, out.str(), err.str()};
 }
 
-inline std::string SourceDir() {
-  const char* dir = std::getenv("BLOCKSIM_SOURCE_DIR");
-  return dir ? dir : ".";
-}
-
 inline std::string DataFile(const std::string& name) {
-  return SourceDir() + "/tests/cli/data/" + name;
-}
-
-inline std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return test_support::SourceDir() + "/tests/cli/data/" + name;
 }
 
 // Every file under `dir`, relative to it, sorted.

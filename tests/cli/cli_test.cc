@@ -20,7 +20,7 @@ class CliErrorsTest : public ::testing::Test {
   }
   std::string out_dir() const { return dir_.path() + "/out"; }
 
-  TempDir dir_;
+  test_support::ScratchDir dir_;
 };
 
 bool Contains(const std::string& text, const std::string& part) {

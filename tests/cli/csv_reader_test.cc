@@ -3,14 +3,14 @@
 #include <gtest/gtest.h>
 
 #include "core/base/errors.h"
-#include "tests/cli/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace blocksim {
 namespace {
 
 class CsvReaderTest : public ::testing::Test {
  protected:
-  std::string Write(const std::string& text) { return dir_.WriteFile("data.csv", text); }
+  std::string Write(const std::string& text) { return dir_.Write("data.csv", text); }
 
   // The "file:line:column" an error names.
   std::string ErrorWhere(const std::string& text) {
@@ -26,7 +26,7 @@ class CsvReaderTest : public ::testing::Test {
     return "";
   }
 
-  TempDir dir_;
+  test_support::ScratchDir dir_;
 };
 
 TEST_F(CsvReaderTest, ReadsColumnsByName) {

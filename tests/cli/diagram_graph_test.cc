@@ -16,8 +16,8 @@ namespace blocksim {
 namespace {
 
 DiagramGraph Fig4Graph(int depth) {
-  const LoadedFile loaded_file =
-      LoadDiagram(SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks());
+  const LoadedFile loaded_file = LoadDiagram(
+      test_support::SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks());
   return BuildDiagramGraph(loaded_file, StandardBlocks(), depth);
 }
 
@@ -89,15 +89,15 @@ TEST(DrawGraphTest, VectorWiresAreLabelledWithTheirWidth) {
 }
 
 TEST(DrawGraphTest, ASubsystemOutputHasTheWidthOfWhatDrivesItInside) {
-  TempDir dir;
-  dir.WriteFile("pair.xml", R"(<model name="pair">
+  test_support::ScratchDir dir;
+  dir.Write("pair.xml", R"(<model name="pair">
   <ports><inport name="a"/><outport name="y"/></ports>
   <blocks><block name="mux" type="Mux"/></blocks>
   <connections>
     <connect from="a" to="mux.u1"/><connect from="a" to="mux.u2"/><connect from="mux.y" to="y"/>
   </connections>
 </model>)");
-  const std::string file = dir.WriteFile("top.xml", R"(<diagram name="top">
+  const std::string file = dir.Write("top.xml", R"(<diagram name="top">
   <blocks>
     <block name="one" type="Constant" value="1"/>
     <block name="pair" type="model" src="pair.xml"/>

@@ -14,7 +14,7 @@
 namespace blocksim {
 namespace {
 
-std::string Fig4() { return SourceDir() + "/diagrams/paper/fig4_disturbance.xml"; }
+std::string Fig4() { return test_support::SourceDir() + "/diagrams/paper/fig4_disturbance.xml"; }
 
 // The titles of the SVG groups of one class ("node", "cluster"): Graphviz names each group after
 // the node or subgraph it draws.
@@ -81,10 +81,10 @@ class DrawTest : public ::testing::Test {
     const CliResult result = Cli(args);
     EXPECT_EQ(result.code, kExitOk) << result.err;
     EXPECT_EQ(result.err, "");
-    return ReadFile(Output("diagram.svg"));
+    return test_support::ReadFile(Output("diagram.svg"));
   }
 
-  TempDir dir_;
+  test_support::ScratchDir dir_;
 };
 
 TEST_F(DrawTest, EveryLeafBlockAndConnectionOfFig4IsDrawn) {
@@ -128,17 +128,17 @@ TEST_F(DrawTest, DepthZeroDrawsEachTopLevelBlockAsOneBox) {
 }
 
 TEST_F(DrawTest, DepthOpensThatManyLevelsOfNestedModels) {
-  dir_.WriteFile("models/inner.xml", R"(<model name="inner">
+  dir_.Write("models/inner.xml", R"(<model name="inner">
   <ports><inport name="u"/><outport name="y"/></ports>
   <blocks><block name="gain" type="Gain" k="2"/></blocks>
   <connections><connect from="u" to="gain.u"/><connect from="gain.y" to="y"/></connections>
 </model>)");
-  dir_.WriteFile("models/outer.xml", R"(<model name="outer">
+  dir_.Write("models/outer.xml", R"(<model name="outer">
   <ports><inport name="u"/><outport name="y"/></ports>
   <blocks><block name="core" type="model" src="inner.xml"/></blocks>
   <connections><connect from="u" to="core.u"/><connect from="core.y" to="y"/></connections>
 </model>)");
-  const std::string diagram = dir_.WriteFile("nested.xml", R"(<diagram name="nested">
+  const std::string diagram = dir_.Write("nested.xml", R"(<diagram name="nested">
   <blocks>
     <block name="ref" type="Step"/>
     <block name="sys" type="model" src="models/outer.xml"/>
@@ -180,7 +180,7 @@ TEST_F(DrawTest, WritesOnlyTheImageAndCreatesItsDirectory) {
   const CliResult result = Cli({"draw", Fig4(), "-o", Output("pictures/fig4.svg")});
   ASSERT_EQ(result.code, kExitOk) << result.err;
   EXPECT_EQ(FilesUnder(dir_.path()), std::vector<std::string>{"pictures/fig4.svg"});
-  EXPECT_EQ(ReadFile(Output("pictures/fig4.svg")).rfind("<?xml", 0), 0u);
+  EXPECT_EQ(test_support::ReadFile(Output("pictures/fig4.svg")).rfind("<?xml", 0), 0u);
 }
 
 TEST_F(DrawTest, UnknownExtensionIsAnErrorAndWritesNothing) {
@@ -202,7 +202,7 @@ TEST_F(DrawTest, MissingDiagramIsAnError) {
 }
 
 TEST_F(DrawTest, WiringToUnknownPortsIsAnErrorAtTheConnection) {
-  const std::string diagram = dir_.WriteFile("bad.xml", R"(<diagram name="bad">
+  const std::string diagram = dir_.Write("bad.xml", R"(<diagram name="bad">
   <blocks><block name="ref" type="Step"/><block name="ise" type="Ise"/></blocks>
   <connections>
     <connect from="ref.y" to="ise.nope"/>

@@ -13,8 +13,8 @@ namespace blocksim {
 namespace {
 
 TEST(DrawFeedbackWiresTest, TheMeasurementsReturningFromEachDriveCloseTheLoops) {
-  const LoadedFile file =
-      LoadDiagram(SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks());
+  const LoadedFile file = LoadDiagram(
+      test_support::SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks());
   const std::vector<bool> feedback = FeedbackWires(file.diagram);
   const auto& connections = file.diagram.connections();
   ASSERT_EQ(feedback.size(), connections.size());

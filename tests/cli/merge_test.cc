@@ -37,7 +37,7 @@ class MergeTest : public ::testing::Test {
     return Cli(dirs);
   }
 
-  TempDir dir_;
+  test_support::ScratchDir dir_;
 };
 
 TEST_F(MergeTest, ShardsMergeIntoTheBytesOfOneSweep) {
@@ -60,8 +60,8 @@ TEST_F(MergeTest, ShardsMergeIntoTheBytesOfOneSweep) {
   ASSERT_EQ(files.size(), 11u);  // with the figures
   EXPECT_EQ(FilesUnder(Out("merged/lag_sweep")), files);
   for (const std::string& file : files) {
-    EXPECT_TRUE(ReadFile(Out("whole/lag_sweep/" + file)) ==
-                ReadFile(Out("merged/lag_sweep/" + file)))
+    EXPECT_TRUE(test_support::ReadFile(Out("whole/lag_sweep/" + file)) ==
+                test_support::ReadFile(Out("merged/lag_sweep/" + file)))
         << file;
   }
 }
@@ -75,8 +75,8 @@ TEST_F(MergeTest, AFailedRunMergesLikeTheOthers) {
             kExitFailure);
   ASSERT_EQ(FilesUnder(Out("merged/lag_failing")), FilesUnder(Out("whole/lag_failing")));
   for (const std::string& file : FilesUnder(Out("whole/lag_failing"))) {
-    EXPECT_TRUE(ReadFile(Out("whole/lag_failing/" + file)) ==
-                ReadFile(Out("merged/lag_failing/" + file)))
+    EXPECT_TRUE(test_support::ReadFile(Out("whole/lag_failing/" + file)) ==
+                test_support::ReadFile(Out("merged/lag_failing/" + file)))
         << file;
   }
 }
@@ -118,10 +118,11 @@ TEST_F(MergeTest, ShardsSplitDifferentlyAreRefused) {
 }
 
 TEST_F(MergeTest, AStudyEditedSinceTheShardsIsRefused) {
-  dir_.WriteFile("noisy_lag.xml", ReadFile(DataFile("noisy_lag.xml")));
-  const std::string study = dir_.WriteFile("study.xml", ReadFile(DataFile("lag_sweep.xml")));
+  dir_.Write("noisy_lag.xml", test_support::ReadFile(DataFile("noisy_lag.xml")));
+  const std::string study =
+      dir_.Write("study.xml", test_support::ReadFile(DataFile("lag_sweep.xml")));
   const std::vector<std::string> shards = Shards(study, "lag_sweep", {0, 1}, 2);
-  dir_.WriteFile("study.xml", ReadFile(DataFile("lag_sweep.xml")) + "<!-- edited -->\n");
+  dir_.Write("study.xml", test_support::ReadFile(DataFile("lag_sweep.xml")) + "<!-- edited -->\n");
   const CliResult result = Merge(shards);
   EXPECT_EQ(result.code, kExitFailure);
   EXPECT_NE(result.err.find(study + ": error: the study file has changed since the shards ran"),

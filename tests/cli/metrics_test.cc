@@ -18,9 +18,10 @@ class MetricsTest : public ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     const CliResult result = Cli(args);
     EXPECT_EQ(result.code, kExitOk) << result.err;
-    return nlohmann::json::parse(ReadFile(dir_.path() + "/ramp_integral/metrics.json"));
+    return nlohmann::json::parse(
+        test_support::ReadFile(dir_.path() + "/ramp_integral/metrics.json"));
   }
-  TempDir dir_;
+  test_support::ScratchDir dir_;
 };
 
 TEST_F(MetricsTest, HasTheDocumentedKeys) {

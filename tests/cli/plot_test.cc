@@ -12,9 +12,9 @@ namespace {
 
 class PlotTest : public ::testing::Test {
  protected:
-  std::string Csv(const std::string& text) { return dir_.WriteFile("data.csv", text); }
+  std::string Csv(const std::string& text) { return dir_.Write("data.csv", text); }
   std::string Png() const { return dir_.path() + "/plot.png"; }
-  TempDir dir_;
+  test_support::ScratchDir dir_;
 };
 
 std::string kThreeColumns = "time,a,b\n0,0,1\n0.5,0.25,0.5\n1,1,0\n";

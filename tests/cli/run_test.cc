@@ -16,7 +16,7 @@ namespace {
 class RunTest : public ::testing::Test {
  protected:
   std::string Out(const std::string& name) const { return dir_.path() + "/" + name; }
-  TempDir dir_;
+  test_support::ScratchDir dir_;
 };
 
 // Width and height of a PNG, after decoding all of it.
@@ -31,12 +31,12 @@ std::pair<int, int> PngSize(const std::string& path) {
 }
 
 TEST_F(RunTest, SetGivesTheBytesOfAnEditedFile) {
-  std::string text = ReadFile(DataFile("first_order.xml"));
+  std::string text = test_support::ReadFile(DataFile("first_order.xml"));
   const std::string original = "name=\"omega0\" value=\"10\"";
   const size_t at = text.find(original);
   ASSERT_NE(at, std::string::npos);
   text.replace(at, original.size(), "name=\"omega0\" value=\"50\"");
-  const std::string edited = dir_.WriteFile("edited/first_order.xml", text);
+  const std::string edited = dir_.Write("edited/first_order.xml", text);
 
   ASSERT_EQ(
       Cli({"run", DataFile("first_order.xml"), "--set", "omega0=50", "-o", Out("set"), "-q"}).code,
@@ -44,11 +44,11 @@ TEST_F(RunTest, SetGivesTheBytesOfAnEditedFile) {
   ASSERT_EQ(Cli({"run", edited, "-o", Out("edited"), "-q"}).code, kExitOk);
   ASSERT_EQ(Cli({"run", DataFile("first_order.xml"), "-o", Out("plain"), "-q"}).code, kExitOk);
 
-  const std::string with_set = ReadFile(Out("set/first_order/signals.csv"));
+  const std::string with_set = test_support::ReadFile(Out("set/first_order/signals.csv"));
   ASSERT_FALSE(with_set.empty());
-  EXPECT_TRUE(with_set == ReadFile(Out("edited/first_order/signals.csv")));
+  EXPECT_TRUE(with_set == test_support::ReadFile(Out("edited/first_order/signals.csv")));
   // And the parameter matters: without --set the lag is slower.
-  EXPECT_FALSE(with_set == ReadFile(Out("plain/first_order/signals.csv")));
+  EXPECT_FALSE(with_set == test_support::ReadFile(Out("plain/first_order/signals.csv")));
 }
 
 TEST_F(RunTest, SetAcceptsAnExpression) {
@@ -59,8 +59,8 @@ TEST_F(RunTest, SetAcceptsAnExpression) {
   ASSERT_EQ(
       Cli({"run", DataFile("first_order.xml"), "--set", "omega0=50", "-o", Out("set"), "-q"}).code,
       kExitOk);
-  EXPECT_TRUE(ReadFile(Out("expr/first_order/signals.csv")) ==
-              ReadFile(Out("set/first_order/signals.csv")));
+  EXPECT_TRUE(test_support::ReadFile(Out("expr/first_order/signals.csv")) ==
+              test_support::ReadFile(Out("set/first_order/signals.csv")));
 }
 
 TEST_F(RunTest, WritesSignalsMetricsAndFigures) {
@@ -104,7 +104,8 @@ TEST_F(RunTest, CommandLineSettingsReplaceTheDiagrams) {
   ASSERT_GT(signals.rows(), 0u);
   EXPECT_DOUBLE_EQ(signals.columns[0].back(), 0.5);
   EXPECT_EQ(signals.rows(), 11u);  // t = 0, 0.05, ..., 0.5
-  const auto metrics = nlohmann::json::parse(ReadFile(Out("out/ramp_integral/metrics.json")));
+  const auto metrics =
+      nlohmann::json::parse(test_support::ReadFile(Out("out/ramp_integral/metrics.json")));
   EXPECT_EQ(metrics["run"]["solver"], "euler");
   EXPECT_EQ(metrics["run"]["stop"], 0.5);
   EXPECT_EQ(metrics["run"]["step"], 0.05);
@@ -112,7 +113,7 @@ TEST_F(RunTest, CommandLineSettingsReplaceTheDiagrams) {
 
 TEST_F(RunTest, AFailedRunKeepsWhatItComputedAndWritesWholeFiles) {
   // An earlier figure of the same name must not survive next to the failed run's metrics.
-  dir_.WriteFile("out/blow_up/x.png", "stale");
+  dir_.Write("out/blow_up/x.png", "stale");
   const CliResult result = Cli({"run", DataFile("blow_up.xml"), "-o", Out("out")});
   EXPECT_EQ(result.code, kExitFailure);
   EXPECT_EQ(result.out, "");
@@ -128,7 +129,8 @@ TEST_F(RunTest, AFailedRunKeepsWhatItComputedAndWritesWholeFiles) {
   EXPECT_NEAR(signals.columns[1][10], 1 / (1 - 0.1), 1e-6);
   EXPECT_LE(signals.columns[0].back(), 1.1);
 
-  const auto metrics = nlohmann::json::parse(ReadFile(Out("out/blow_up/metrics.json")));
+  const auto metrics =
+      nlohmann::json::parse(test_support::ReadFile(Out("out/blow_up/metrics.json")));
   ASSERT_TRUE(metrics.contains("error"));
   EXPECT_NE(metrics["error"].get<std::string>().find("error: "), std::string::npos);
   ASSERT_TRUE(metrics["error_time"].is_number());

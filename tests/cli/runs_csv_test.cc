@@ -49,10 +49,10 @@ SweepResults Results() {
 }
 
 TEST(RunsCsv, RecordsReadBackAsWritten) {
-  TempDir dir;
+  test_support::ScratchDir dir;
   const SweepResults written = Results();
   WriteRunsCsv(dir.path() + "/runs.csv", written);
-  const std::string text = ReadFile(dir.path() + "/runs.csv");
+  const std::string text = test_support::ReadFile(dir.path() + "/runs.csv");
   EXPECT_EQ(text.substr(0, text.find('\n')), "index,status,a,b,run_seed,ctrl/itae,isu,error");
   EXPECT_NE(text.find(",nan,nan,\"d.xml:3:5: error: \"\"x\"\", said the block,\nthen stopped\"\n"),
             std::string::npos)
@@ -86,14 +86,14 @@ std::string WithLine(const std::string& text, int line, const std::string& repla
 }
 
 TEST(RunsCsv, AFileThatIsNotThisStudysIsRefusedAtItsLine) {
-  TempDir dir;
+  test_support::ScratchDir dir;
   const std::string path = dir.path() + "/runs.csv";
   WriteRunsCsv(path, Results());
-  const std::string good = ReadFile(path);
+  const std::string good = test_support::ReadFile(path);
   const std::string row1 =
       good.substr(good.find('\n') + 1, good.find('\n', good.find('\n') + 1) - good.find('\n') - 1);
   auto error_of = [&](const std::string& text) -> std::string {
-    dir.WriteFile("runs.csv", text);
+    dir.Write("runs.csv", text);
     try {
       ReadRunsCsv(path, Study());
     } catch (const Error& error) {

@@ -31,8 +31,9 @@ SlurmSweep Plain() {
 }
 
 // Writes an executable shell script.
-std::string WriteProgram(const TempDir& dir, const std::string& name, const std::string& text) {
-  const std::string path = dir.WriteFile(name, "#!/bin/sh\n" + text);
+std::string WriteProgram(const test_support::ScratchDir& dir, const std::string& name,
+                         const std::string& text) {
+  const std::string path = dir.Write(name, "#!/bin/sh\n" + text);
   ::chmod(path.c_str(), 0755);
   return path;
 }
@@ -84,7 +85,7 @@ TEST(SlurmScriptTest, TheMergeJoinsEveryShardFolder) {
       MergeSbatch(Plain()),
       "#!/bin/bash\n"
       "# blocksim sweep --slurm: merges the 3 shards of study omega0_sweep (sweep.sbatch) into\n"
-      "# the results of one whole sweep; submit it with --dependency=afterok:<array job id>.\n"
+      "# the results of one whole sweep; submit it with --dependency=afterany:<array job id>.\n"
       "#SBATCH --job-name=\"omega0_sweep-merge\"\n"
       "#SBATCH --cpus-per-task=1\n"
       "#SBATCH --output=\"/scratch/me/out/omega0_sweep/slurm/merge-%j.out\"\n"
@@ -135,7 +136,7 @@ class SlurmPathsTest : public ::testing::Test {
               .cpus = 2};
     scripts_ = WriteSlurmScripts(sweep_);
   }
-  TempDir dir_;
+  test_support::ScratchDir dir_;
   SlurmSweep sweep_;
   SlurmScripts scripts_;
 };
@@ -161,7 +162,7 @@ TEST_F(SlurmPathsTest, TheMergeGetsEveryShardFolderAsItIs) {
 TEST_F(SlurmPathsTest, TheDirectivesQuoteForSbatch) {
   const std::string logs =
       dir_.path() + "/it's a \\\"odd\\\" $HOME #1 50%%/out put/my study/slurm/sweep-%A_%a";
-  const std::string script = ReadFile(scripts_.sweep.string());
+  const std::string script = test_support::ReadFile(scripts_.sweep.string());
   EXPECT_NE(script.find("#SBATCH --job-name=\"my study\"\n"), std::string::npos);
   EXPECT_NE(script.find("#SBATCH --output=\"" + logs + ".out\"\n"), std::string::npos) << script;
   EXPECT_NE(script.find("#SBATCH --error=\"" + logs + ".err\"\n"), std::string::npos);
@@ -203,8 +204,8 @@ TEST(SlurmScriptTest, RefusesWhatSlurmCannotTake) {
 }
 
 TEST(SlurmScriptTest, FindProgramTakesTheFirstExecutableOnThePath) {
-  TempDir dir;
-  dir.WriteFile("a/sbatch", "not executable");
+  test_support::ScratchDir dir;
+  dir.Write("a/sbatch", "not executable");
   const std::string b = WriteProgram(dir, "b/sbatch", "");
   WriteProgram(dir, "c/sbatch", "");
   const std::string a_b_c = dir.path() + "/a:" + dir.path() + "/b:" + dir.path() + "/c";
@@ -226,10 +227,12 @@ class FakeSbatchTest : public ::testing::Test {
                            "sed -i 1d \"$here/sbatch.ids\"\n");
     scripts_ = {dir_.path() + "/o/s/slurm/sweep.sbatch", dir_.path() + "/o/s/slurm/merge.sbatch"};
   }
-  void Ids(const std::string& lines) { dir_.WriteFile("bin/sbatch.ids", lines); }
-  std::vector<std::string> Log() { return Lines(ReadFile(dir_.path() + "/bin/sbatch.log")); }
+  void Ids(const std::string& lines) { dir_.Write("bin/sbatch.ids", lines); }
+  std::vector<std::string> Log() {
+    return Lines(test_support::ReadFile(dir_.path() + "/bin/sbatch.log"));
+  }
 
-  TempDir dir_;
+  test_support::ScratchDir dir_;
   std::string sbatch_;
   SlurmScripts scripts_;
 };
@@ -244,10 +247,10 @@ TEST_F(FakeSbatchTest, SubmitsTheArrayThenTheMergeAfterIt) {
   const std::string merge = Quoted(scripts_.merge.string());
   EXPECT_EQ(Log(), (std::vector<std::string>{
                        "--parsable " + scripts_.sweep.string(),
-                       "--parsable --dependency=afterok:101 " + scripts_.merge.string()}));
+                       "--parsable --dependency=afterany:101 " + scripts_.merge.string()}));
   EXPECT_EQ(out.str(), "submitted job 101: " + Quoted(sbatch_) + " --parsable " + sweep +
                            "\nsubmitted job 102: " + Quoted(sbatch_) +
-                           " --parsable --dependency=afterok:101 " + merge + "\n");
+                           " --parsable --dependency=afterany:101 " + merge + "\n");
 }
 
 TEST_F(FakeSbatchTest, AFailedOrUnreadableSubmissionIsAnError) {
@@ -282,16 +285,17 @@ TEST_F(FakeSbatchTest, TheSubmitLineRunsAsPrinted) {
       Shell("PATH=" + Quoted(dir_.path() + "/bin") + ":\"$PATH\"; " + line);
   EXPECT_EQ(code, 0);
   EXPECT_EQ(printed, "8\n");
-  EXPECT_EQ(Log(), (std::vector<std::string>{"--parsable " + scripts_.sweep.string(),
-                                             "--dependency=afterok:7 " + scripts_.merge.string()}));
+  EXPECT_EQ(Log(),
+            (std::vector<std::string>{"--parsable " + scripts_.sweep.string(),
+                                      "--dependency=afterany:7 " + scripts_.merge.string()}));
 }
 
 // The command line: `sweep --slurm` writes the scripts for this executable and runs nothing.
 class SlurmCommandTest : public ::testing::Test {
  protected:
-  std::string Study() const { return SourceDir() + "/tests/cluster/tiny_sweep.xml"; }
+  std::string Study() const { return test_support::SourceDir() + "/tests/cluster/tiny_sweep.xml"; }
   std::string Slurm() const { return dir_.path() + "/o/tiny_sweep/slurm"; }
-  TempDir dir_;
+  test_support::ScratchDir dir_;
 };
 
 TEST_F(SlurmCommandTest, WritesTheScriptsAndHowToSubmitThem) {
@@ -306,7 +310,7 @@ TEST_F(SlurmCommandTest, WritesTheScriptsAndHowToSubmitThem) {
   EXPECT_EQ(result.out, "tiny_sweep: 6 runs in 3 shards of 2 CPUs: wrote " +
                             scripts.sweep.string() + " and merge.sbatch\nsubmit them with\n  " +
                             SubmitLine(scripts) + "\n");
-  const std::string sweep = ReadFile(scripts.sweep.string());
+  const std::string sweep = test_support::ReadFile(scripts.sweep.string());
   EXPECT_NE(sweep.find(" sweep " + Quoted(fs::absolute(Study()).lexically_normal().string()) +
                        " --shard "),
             std::string::npos)
@@ -317,7 +321,7 @@ TEST_F(SlurmCommandTest, WritesTheScriptsAndHowToSubmitThem) {
 TEST_F(SlurmCommandTest, WithoutJobsEachTaskTakesOneCpu) {
   const CliResult result = Cli({"sweep", Study(), "--slurm", "2", "-o", dir_.path() + "/o"});
   EXPECT_EQ(result.code, 0) << result.err;
-  const std::string sweep = ReadFile(Slurm() + "/sweep.sbatch");
+  const std::string sweep = test_support::ReadFile(Slurm() + "/sweep.sbatch");
   EXPECT_NE(sweep.find("#SBATCH --cpus-per-task=1\n"), std::string::npos);
   EXPECT_NE(sweep.find(" -j 1\n"), std::string::npos);
 }
@@ -332,10 +336,10 @@ TEST_F(SlurmCommandTest, SubmitsWithTheSbatchOnThePath) {
       Cli({"sweep", Study(), "--slurm", "3", "--submit", "-o", dir_.path() + "/o"});
   ::setenv("PATH", path.c_str(), 1);
   EXPECT_EQ(result.code, 0) << result.err;
-  EXPECT_EQ(Lines(ReadFile(dir_.path() + "/bin/sbatch.log")),
+  EXPECT_EQ(Lines(test_support::ReadFile(dir_.path() + "/bin/sbatch.log")),
             (std::vector<std::string>{
                 "--parsable " + Slurm() + "/sweep.sbatch",
-                "--parsable --dependency=afterok:12 " + Slurm() + "/merge.sbatch"}));
+                "--parsable --dependency=afterany:12 " + Slurm() + "/merge.sbatch"}));
   EXPECT_NE(result.out.find("\nsubmitted job 12: " + Quoted(sbatch) + " --parsable " +
                             Quoted(Slurm() + "/sweep.sbatch") + "\n"),
             std::string::npos)
@@ -386,9 +390,9 @@ TEST_F(SlurmCommandTest, TheScriptsRunThisExecutable) {
                               " --slurm 2 -o " + Quoted(out) + " > /dev/null";
   ASSERT_EQ(std::system(command.c_str()), 0) << command;
   const std::string exe = Quoted(fs::canonical(BLOCKSIM_EXE).string());
-  EXPECT_NE(ReadFile(Slurm() + "/sweep.sbatch").find("\nexec " + exe + " sweep "),
+  EXPECT_NE(test_support::ReadFile(Slurm() + "/sweep.sbatch").find("\nexec " + exe + " sweep "),
             std::string::npos);
-  EXPECT_NE(ReadFile(Slurm() + "/merge.sbatch").find("\nexec " + exe + " merge "),
+  EXPECT_NE(test_support::ReadFile(Slurm() + "/merge.sbatch").find("\nexec " + exe + " merge "),
             std::string::npos);
 }
 

@@ -12,14 +12,14 @@
 #include "apps/prepared_diagram.h"
 #include "blocks/standard_blocks.h"
 #include "tests/cli/cli_fixture.h"
-#include "tests/cli/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace blocksim {
 namespace {
 
 using Overrides = std::vector<std::pair<std::string, std::string>>;
 
-std::string Fig4() { return SourceDir() + "/diagrams/paper/fig4_disturbance.xml"; }
+std::string Fig4() { return test_support::SourceDir() + "/diagrams/paper/fig4_disturbance.xml"; }
 
 // The indices of a lone run of `path` with `overrides`, loaded and compiled on its own.
 std::vector<std::pair<std::string, double>> LoneRun(const std::string& path,
@@ -75,8 +75,8 @@ TEST(StudyRunner, TunedValuesEqualALoneRunWithThoseOverrides) {
 }
 
 TEST(StudyRunner, AStructuralChangeGetsItsOwnCompile) {
-  TempDir dir;
-  const std::string path = dir.WriteFile("lag.xml", kLag);
+  test_support::ScratchDir dir;
+  const std::string path = dir.Write("lag.xml", kLag);
   const DiagramSource source = DiagramSource::Read(path);
   const StudyRunner runner(source, StandardBlocks(), {});
   const StudyRunResult base = runner.Run({});

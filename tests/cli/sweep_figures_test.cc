@@ -8,7 +8,7 @@
 
 #include "apps/sweep_plots.h"
 #include "core/study/study_runs.h"
-#include "tests/cli/temp_dir.h"
+#include "tests/support/scratch_dir.h"
 
 namespace blocksim {
 namespace {
@@ -158,9 +158,9 @@ TEST(SweepFiguresTest, NoFinishedRunNoFigures) {
 }
 
 TEST(SweepFiguresTest, WritesThePngsAndRemovesStaleOnes) {
-  const TempDir dir;
-  const std::string stale = dir.WriteFile("figures/old_histogram.png", "not a figure");
-  const std::string notes = dir.WriteFile("figures/notes.txt", "kept");
+  const test_support::ScratchDir dir;
+  const std::string stale = dir.Write("figures/old_histogram.png", "not a figure");
+  const std::string notes = dir.Write("figures/notes.txt", "kept");
   const StudyDefinition study = SampleStudy(5);
   std::vector<RunRecord> runs;
   for (int k = 0; k < 5; ++k) runs.push_back(MakeRun(study, k, 0.3 + 0.01 * k, 2 - 0.1 * k));

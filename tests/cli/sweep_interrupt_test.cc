@@ -38,8 +38,8 @@ constexpr char kSlowStudy[] = R"(<study name="slow" diagram="slow_lag.xml">
 class SweepInterruptTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_.WriteFile("slow_lag.xml", kSlowLag);
-    study_ = dir_.WriteFile("slow.xml", kSlowStudy);
+    dir_.Write("slow_lag.xml", kSlowLag);
+    study_ = dir_.Write("slow.xml", kSlowStudy);
   }
 
   // Runs `blocksim args...`, sends it `signal` after a second (long after it has installed its
@@ -66,20 +66,20 @@ class SweepInterruptTest : public ::testing::Test {
     int status = 0;
     waitpid(pid, &status, 0);
     EXPECT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
-    err_ = ReadFile(err);
+    err_ = test_support::ReadFile(err);
     return WEXITSTATUS(status);
   }
 
   size_t Rows(const std::string& runs_csv) const {
-    const std::string text = ReadFile(dir_.path() + "/" + runs_csv);
+    const std::string text = test_support::ReadFile(dir_.path() + "/" + runs_csv);
     return std::count(text.begin(), text.end(), '\n') - 1;  // less the header
   }
 
   nlohmann::json Json(const std::string& file) const {
-    return nlohmann::json::parse(ReadFile(dir_.path() + "/" + file));
+    return nlohmann::json::parse(test_support::ReadFile(dir_.path() + "/" + file));
   }
 
-  TempDir dir_;
+  test_support::ScratchDir dir_;
   std::string study_;
   std::string err_;
 };

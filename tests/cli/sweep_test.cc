@@ -19,19 +19,21 @@ namespace {
 class SweepTest : public ::testing::Test {
  protected:
   std::string Out(const std::string& name) const { return dir_.path() + "/" + name; }
-  TempDir dir_;
+  test_support::ScratchDir dir_;
 };
 
 // The fields of every line of runs.csv, the header first.
 std::vector<std::vector<std::string>> Rows(const std::string& path) {
   std::vector<std::vector<std::string>> rows;
-  for (CsvRecord& record : ParseCsvRecords(ReadFile(path), path)) {
+  for (CsvRecord& record : ParseCsvRecords(test_support::ReadFile(path), path)) {
     rows.push_back(std::move(record.fields));
   }
   return rows;
 }
 
-nlohmann::json ReadJson(const std::string& path) { return nlohmann::json::parse(ReadFile(path)); }
+nlohmann::json ReadJson(const std::string& path) {
+  return nlohmann::json::parse(test_support::ReadFile(path));
+}
 
 TEST_F(SweepTest, OneThreadAndTwoWriteTheSameBytes) {
   const CliResult one = Cli({"sweep", DataFile("lag_sweep.xml"), "-j", "1", "-o", Out("j1")});
@@ -50,7 +52,8 @@ TEST_F(SweepTest, OneThreadAndTwoWriteTheSameBytes) {
                                       "signals/run-5.csv", "signals/run-6.csv", "summary.json"}));
   EXPECT_EQ(files, FilesUnder(Out("j2/lag_sweep")));
   for (const std::string& file : files) {
-    EXPECT_TRUE(ReadFile(Out("j1/lag_sweep/" + file)) == ReadFile(Out("j2/lag_sweep/" + file)))
+    EXPECT_TRUE(test_support::ReadFile(Out("j1/lag_sweep/" + file)) ==
+                test_support::ReadFile(Out("j2/lag_sweep/" + file)))
         << file;
   }
   const auto rows = Rows(Out("j1/lag_sweep/runs.csv"));
@@ -62,7 +65,7 @@ TEST_F(SweepTest, OneThreadAndTwoWriteTheSameBytes) {
     EXPECT_EQ(rows[k + 1][1], "ok");
   }
   // Decimated by 10: 100 steps of 1 ms logged, every 10th kept, the first included.
-  const std::string signals = ReadFile(Out("j1/lag_sweep/signals/run-4.csv"));
+  const std::string signals = test_support::ReadFile(Out("j1/lag_sweep/signals/run-4.csv"));
   EXPECT_EQ(signals.rfind("time,x\n0,0\n0.01,", 0), 0u) << signals;
   EXPECT_EQ(std::count(signals.begin(), signals.end(), '\n'), 1 + 11);
 }
@@ -84,7 +87,7 @@ TEST_F(SweepTest, AFailedRunIsRecordedAndTheOthersComplete) {
                              ":13:5: error: block 'noise': parameter 'variance' of GaussianNoise "
                              "must be non-negative and finite, got -1"}));
   // The error is quoted in the file: it has a comma.
-  EXPECT_NE(ReadFile(Out("o/lag_failing/runs.csv")).find("\n1,failed,-1,nan,\""),
+  EXPECT_NE(test_support::ReadFile(Out("o/lag_failing/runs.csv")).find("\n1,failed,-1,nan,\""),
             std::string::npos);
   EXPECT_EQ(FilesUnder(Out("o/lag_failing/signals")),
             (std::vector<std::string>{"run-0.csv", "run-2.csv"}));
@@ -116,7 +119,7 @@ TEST_F(SweepTest, ARunAloneEqualsItsRow) {
 // Replicates of the run seed (a <seeds> without parameters): each run's seed reaches the noise
 // source, whose seed the diagram leaves to the run seed, as --seed would.
 TEST_F(SweepTest, RunSeedsReachTheirRuns) {
-  dir_.WriteFile("noise.xml", R"(<diagram name="noise">
+  dir_.Write("noise.xml", R"(<diagram name="noise">
   <simulation solver="rk4" stop="0.1" step="0.001"/>
   <blocks>
     <block name="zero" type="Constant" value="0"/>
@@ -128,7 +131,7 @@ TEST_F(SweepTest, RunSeedsReachTheirRuns) {
     <connect from="zero.y" to="energy.y"/>
   </connections>
 </diagram>)");
-  const std::string study = dir_.WriteFile("seeds.xml", R"(<study diagram="noise.xml" seed="4">
+  const std::string study = dir_.Write("seeds.xml", R"(<study diagram="noise.xml" seed="4">
   <seeds count="3"/>
 </study>)");
   ASSERT_EQ(Cli({"sweep", study, "-o", Out("o"), "-q"}).code, kExitOk);
@@ -161,9 +164,10 @@ TEST_F(SweepTest, ASetGivenWithARunStillWins) {
                  "noise_seed=" + std::to_string(point.seeds[0].second), "-o", Out("c"), "-q"})
                 .code,
             kExitOk);
-  EXPECT_FALSE(ReadFile(Out("a/noisy_lag/signals.csv")) ==
-               ReadFile(Out("b/noisy_lag/signals.csv")));
-  EXPECT_TRUE(ReadFile(Out("b/noisy_lag/signals.csv")) == ReadFile(Out("c/noisy_lag/signals.csv")));
+  EXPECT_FALSE(test_support::ReadFile(Out("a/noisy_lag/signals.csv")) ==
+               test_support::ReadFile(Out("b/noisy_lag/signals.csv")));
+  EXPECT_TRUE(test_support::ReadFile(Out("b/noisy_lag/signals.csv")) ==
+              test_support::ReadFile(Out("c/noisy_lag/signals.csv")));
 }
 
 TEST_F(SweepTest, UsageErrors) {
@@ -187,8 +191,8 @@ TEST_F(SweepTest, StudyErrorsNameTheirPlace) {
       Cli({"run", "--study", DataFile("lag_sweep.xml"), "--index", "7", "-o", Out("o")});
   EXPECT_EQ(beyond.code, kExitFailure);
   EXPECT_NE(beyond.err.find("7"), std::string::npos) << beyond.err;
-  dir_.WriteFile("noisy_lag.xml", ReadFile(DataFile("noisy_lag.xml")));
-  const std::string study = dir_.WriteFile("unlogged.xml", R"(<study diagram="noisy_lag.xml">
+  dir_.Write("noisy_lag.xml", test_support::ReadFile(DataFile("noisy_lag.xml")));
+  const std::string study = dir_.Write("unlogged.xml", R"(<study diagram="noisy_lag.xml">
   <seeds count="2"/>
   <keep signals="x y"/>
 </study>)");
@@ -198,17 +202,33 @@ TEST_F(SweepTest, StudyErrorsNameTheirPlace) {
                               ":3:3: error: <keep> signal 'y' is not logged by the diagram "
                               "(it logs: x, n)\n");
   EXPECT_FALSE(std::filesystem::exists(Out("o")));
+
+  // A varied name the diagram lacks is one error at its <parameter>, before any run.
+  const std::string misnamed = dir_.Write("misnamed.xml", R"(<study diagram="noisy_lag.xml">
+  <grid>
+    <parameter name="variance" values="0.01 0.02"/>
+    <parameter name="plant.tau" values="1 2"/>
+  </grid>
+</study>)");
+  const CliResult unknown = Cli({"sweep", misnamed, "-o", Out("o")});
+  EXPECT_EQ(unknown.code, kExitFailure);
+  EXPECT_EQ(
+      unknown.err.rfind(misnamed + ":4:5: error: parameter 'plant.tau' (1 in the first run): ", 0),
+      0u)
+      << unknown.err;
+  EXPECT_NE(unknown.err.find("has no block 'plant'"), std::string::npos) << unknown.err;
+  EXPECT_FALSE(std::filesystem::exists(Out("o")));
 }
 
 // The one run of the paper's diagrams in these tests: two bandwidths of Figure 4.
 TEST_F(SweepTest, SmokeTestOnFigureFour) {
   const std::string study =
-      dir_.WriteFile("fig4.xml", "<study name=\"fig4\" diagram=\"" + SourceDir() +
-                                     "/diagrams/paper/fig4_disturbance.xml\">"
-                                     "<grid><parameter name=\"omega0\" "
-                                     "values=\"20 50\"/></grid>"
-                                     "<keep signals=\"y_nleso\" "
-                                     "decimate=\"1000\"/></study>");
+      dir_.Write("fig4.xml", "<study name=\"fig4\" diagram=\"" + test_support::SourceDir() +
+                                 "/diagrams/paper/fig4_disturbance.xml\">"
+                                 "<grid><parameter name=\"omega0\" "
+                                 "values=\"20 50\"/></grid>"
+                                 "<keep signals=\"y_nleso\" "
+                                 "decimate=\"1000\"/></study>");
   const CliResult result = Cli({"sweep", study, "-o", Out("o"), "-q"});
   ASSERT_EQ(result.code, kExitOk) << result.err;
   const auto rows = Rows(Out("o/fig4/runs.csv"));

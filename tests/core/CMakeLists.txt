@@ -8,7 +8,7 @@ blocksim_test(NAME engine_tests
     signal_log_test.cc
     simulation_errors_test.cc
     solver_accuracy_test.cc
-  DEPS blocksim::blocks Threads::Threads)
+  DEPS blocksim_test_support blocksim::blocks Threads::Threads)
 
 # Counts heap allocations with a replaced global operator new, so it needs a binary of its own.
 blocksim_test(NAME engine_allocation_tests SOURCES allocation_test.cc DEPS blocksim::blocks)

@@ -12,16 +12,10 @@
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
 #include "core/base/numbers.h"
+#include "tests/support/source_tree.h"
 
 namespace blocksim {
 namespace {
-
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 TEST(SignalLog, CsvHasHeaderAndRoundTripsEveryDouble) {
   const std::string path = ::testing::TempDir() + "/log.csv";
@@ -31,7 +25,7 @@ TEST(SignalLog, CsvHasHeaderAndRoundTripsEveryDouble) {
   log.Append(0.0, first);
   log.Append(1.0 / 3.0, second);
   log.WriteCsv(path);
-  std::istringstream text(ReadFile(path));
+  std::istringstream text(test_support::ReadFile(path));
   std::string line;
   std::getline(text, line);
   EXPECT_EQ(line, "time,omega,u");
@@ -69,9 +63,9 @@ TEST(AtomicFile, AnExistingResultIsReplacedWhole) {
                                      throw std::runtime_error("interrupted");
                                    }),
                std::runtime_error);
-  EXPECT_EQ(ReadFile(path), "old");
+  EXPECT_EQ(test_support::ReadFile(path), "old");
   WriteFileAtomically(path, [](std::ostream& out) { out << "new"; });
-  EXPECT_EQ(ReadFile(path), "new");
+  EXPECT_EQ(test_support::ReadFile(path), "new");
 }
 
 TEST(AtomicFile, AnUnwritableDirectoryIsAnErrorNamingThePath) {

@@ -13,4 +13,4 @@ blocksim_test(NAME loader_tests
     seed_test.cc
     test_blocks.cc
     xml_source_test.cc
-  DEPS blocksim::loader blocksim::blocks)
+  DEPS blocksim_test_support blocksim::loader blocksim::blocks)

@@ -13,7 +13,7 @@ class CompileLoadedTest : public testing::Test {
   testing::AssertionResult CompileFailsAt(const std::string& text, const std::string& line_column,
                                           const std::vector<std::string>& fragments) {
     const std::string path = files_.Write("d.xml", text);
-    return FailsAt(
+    return test_support::FailsAt(
         [&] {
           LoadedFile file = Load(path);
           CompileLoaded(std::move(file.diagram), file.loaded);
@@ -21,7 +21,7 @@ class CompileLoadedTest : public testing::Test {
         path + ":" + line_column, fragments);
   }
 
-  TestFiles files_;
+  test_support::ScratchDir files_;
 };
 
 TEST_F(CompileLoadedTest, UnconnectedInputAtTheBlock) {

@@ -66,30 +66,34 @@ TEST(ExpressionTest, EvaluatesVectors) {
 }
 
 TEST(ExpressionTest, UndefinedNameListsTheNamesInScope) {
-  EXPECT_TRUE(FailsAt(
+  EXPECT_TRUE(test_support::FailsAt(
       [] { Eval("2*omega1"); }, "f:1:1",
       {"x: undefined name 'omega1' in '2*omega1'", "names defined here: omega0, Kt, L, J, N"}));
 }
 
 TEST(ExpressionTest, SyntaxErrorsGiveTheLibrarysMessageAndPosition) {
-  EXPECT_TRUE(FailsAt([] { Eval("3*"); }, "f:1:1",
-                      {"x: cannot evaluate '3*': Unexpected end of expression at position"}));
   EXPECT_TRUE(
-      FailsAt([] { Eval("(1"); }, "f:1:1", {"x: cannot evaluate '(1'", "parenthesis", "position"}));
+      test_support::FailsAt([] { Eval("3*"); }, "f:1:1",
+                            {"x: cannot evaluate '3*': Unexpected end of expression at position"}));
+  EXPECT_TRUE(test_support::FailsAt([] { Eval("(1"); }, "f:1:1",
+                                    {"x: cannot evaluate '(1'", "parenthesis", "position"}));
 }
 
 TEST(ExpressionTest, RejectsEmptyTextsListsAndNonFiniteResults) {
-  EXPECT_TRUE(FailsAt([] { Eval("  "); }, "f:1:1", {"x is empty"}));
-  EXPECT_TRUE(FailsAt([] { Eval("1 2"); }, "f:1:1", {"x must be one number, got 2 values"}));
-  EXPECT_TRUE(FailsAt([] { Eval("1, 2"); }, "f:1:1", {"x must be one number, got 2 values"}));
-  EXPECT_TRUE(FailsAt([] { Eval("1/(N-3)"); }, "f:1:1", {"x: '1/(N-3)' is not finite (inf)"}));
+  EXPECT_TRUE(test_support::FailsAt([] { Eval("  "); }, "f:1:1", {"x is empty"}));
+  EXPECT_TRUE(
+      test_support::FailsAt([] { Eval("1 2"); }, "f:1:1", {"x must be one number, got 2 values"}));
+  EXPECT_TRUE(
+      test_support::FailsAt([] { Eval("1, 2"); }, "f:1:1", {"x must be one number, got 2 values"}));
+  EXPECT_TRUE(test_support::FailsAt([] { Eval("1/(N-3)"); }, "f:1:1",
+                                    {"x: '1/(N-3)' is not finite (inf)"}));
 }
 
 TEST(ExpressionTest, VectorElementErrorsNameTheElement) {
-  EXPECT_TRUE(FailsAt([] { EvaluateVector("1, q, 3", MotorScope(), {"f:2:2"}, "c"); }, "f:2:2",
-                      {"c, element 2 of 3: undefined name 'q'"}));
-  EXPECT_TRUE(FailsAt([] { EvaluateVector("1,,3", MotorScope(), {"f:2:2"}, "c"); }, "f:2:2",
-                      {"c, element 2 of 3 is empty"}));
+  EXPECT_TRUE(test_support::FailsAt([] { EvaluateVector("1, q, 3", MotorScope(), {"f:2:2"}, "c"); },
+                                    "f:2:2", {"c, element 2 of 3: undefined name 'q'"}));
+  EXPECT_TRUE(test_support::FailsAt([] { EvaluateVector("1,,3", MotorScope(), {"f:2:2"}, "c"); },
+                                    "f:2:2", {"c, element 2 of 3 is empty"}));
 }
 
 TEST(ExpressionTest, ParameterNamesMustBeIdentifiersFreeForUse) {

@@ -7,7 +7,7 @@ namespace {
 
 TEST(FigureTest, ReadsFiguresAxesLinesAndInsets) {
   const LoadedDiagram loaded =
-      Load(SourceDir() + "/tests/loader/data/diagrams/cascade_step.xml").loaded;
+      Load(test_support::SourceDir() + "/tests/loader/data/diagrams/cascade_step.xml").loaded;
   ASSERT_EQ(loaded.figures.size(), 1u);
   const FigureSpec& figure = loaded.figures[0];
   EXPECT_EQ(figure.file, "cascade_step.png");
@@ -50,10 +50,10 @@ class FigureErrorTest : public testing::Test {
     const std::string path = files_.Write(
         "d.xml", "<diagram>\n  <log>\n    <signal port=\"m.y\" as=\"w\"/>\n  </log>\n" + figure +
                      "\n</diagram>");
-    return FailsAt([&] { Load(path); }, path + ":" + line_column, fragments);
+    return test_support::FailsAt([&] { Load(path); }, path + ":" + line_column, fragments);
   }
 
-  TestFiles files_;
+  test_support::ScratchDir files_;
 };
 
 TEST_F(FigureErrorTest, PlainNumbersOnly) {
@@ -96,8 +96,8 @@ TEST_F(FigureErrorTest, AxesInsideTheGridWithoutOverlap) {
       "d.xml",
       "<diagram>\n<figure file=\"f.png\" rows=\"2\" cols=\"2\">\n  <axes col-span=\"2\"/>\n"
       "  <axes row=\"0\" col=\"1\"/>\n</figure></diagram>");
-  EXPECT_TRUE(FailsAt([&] { Load(path); }, path + ":4:3",
-                      {"<axes> overlaps the <axes> at " + path + ":3:3"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { Load(path); }, path + ":4:3",
+                                    {"<axes> overlaps the <axes> at " + path + ":3:3"}));
 }
 
 TEST_F(FigureErrorTest, FileAndAxesRequired) {

@@ -18,10 +18,10 @@ class FuzzFindingsTest : public testing::Test {
   testing::AssertionResult LoadFailsAt(const std::string& text, const std::string& line_column,
                                        const std::vector<std::string>& fragments) {
     const std::string path = files_.Write("d.xml", text);
-    return FailsAt([&] { Load(path); }, path + ":" + line_column, fragments);
+    return test_support::FailsAt([&] { Load(path); }, path + ":" + line_column, fragments);
   }
 
-  TestFiles files_;
+  test_support::ScratchDir files_;
 };
 
 std::string Repeat(const std::string& text, int times) {
@@ -103,10 +103,12 @@ TEST(FuzzFindingsExpressionTest, ControlCharactersAreRejected) {
   // Expressions also come from --set, past the XML checks. muParser read "a\x01" as a.
   Scope scope;
   scope.Define("a", 2);
-  EXPECT_TRUE(FailsAt([&] { EvaluateNumber("a\x01", scope, {"o"}, "parameter 'k'"); }, "o",
-                      {"parameter 'k': control character U+0001 at position 1"}));
-  EXPECT_TRUE(FailsAt([&] { EvaluateVector("1 2\x7f", scope, {"o"}, "parameter 'k'"); }, "o",
-                      {"element 2 of 2: control character U+007F at position 1"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { EvaluateNumber("a\x01", scope, {"o"}, "parameter 'k'"); },
+                                    "o",
+                                    {"parameter 'k': control character U+0001 at position 1"}));
+  EXPECT_TRUE(
+      test_support::FailsAt([&] { EvaluateVector("1 2\x7f", scope, {"o"}, "parameter 'k'"); }, "o",
+                            {"element 2 of 2: control character U+007F at position 1"}));
   EXPECT_EQ(EvaluateNumber("\ta +\r\n1", scope, {"o"}, "k"), 3);  // blanks stay blanks
 }
 

@@ -16,15 +16,15 @@ class LoaderErrorTest : public testing::Test {
                                        const std::vector<std::string>& fragments,
                                        const LoadOptions& options = {}) {
     const std::string path = files_.Write("d.xml", text);
-    return FailsAt([&] { Load(path, options); }, path + ":" + line_column, fragments);
+    return test_support::FailsAt([&] { Load(path, options); }, path + ":" + line_column, fragments);
   }
 
-  TestFiles files_;
+  test_support::ScratchDir files_;
 };
 
 TEST_F(LoaderErrorTest, MissingFile) {
-  const std::string path = files_.dir() + "/none.xml";
-  EXPECT_TRUE(FailsAt([&] { Load(path); }, path, {"cannot open '" + path + "'"}));
+  const std::string path = files_.path() + "/none.xml";
+  EXPECT_TRUE(test_support::FailsAt([&] { Load(path); }, path, {"cannot open '" + path + "'"}));
 }
 
 TEST_F(LoaderErrorTest, MalformedXml) {
@@ -236,8 +236,9 @@ TEST_F(LoaderErrorTest, BadParameterDefinitions) {
     <parameter name="a" value="2"/>
   </parameters>
 </diagram>)");
-  EXPECT_TRUE(FailsAt([&] { Load(path); }, path + ":4:5",
-                      {"parameter 'a' is defined twice (first at " + path + ":3:5)"}));
+  EXPECT_TRUE(
+      test_support::FailsAt([&] { Load(path); }, path + ":4:5",
+                            {"parameter 'a' is defined twice (first at " + path + ":3:5)"}));
   EXPECT_TRUE(LoadFailsAt(R"(<diagram>
   <parameters>
     <parameter name="a"/>
@@ -313,8 +314,9 @@ TEST_F(LoaderErrorTest, BadLogEntries) {
       "d.xml", head +
                    "    <signal port=\"a.y\" as=\"w\"/>\n    <signal port=\"b.y\" as=\"w\"/>\n"
                    "  </log>\n</diagram>");
-  EXPECT_TRUE(FailsAt([&] { Load(path); }, path + ":4:5",
-                      {"signal name 'w' is logged twice (first at " + path + ":3:5)"}));
+  EXPECT_TRUE(
+      test_support::FailsAt([&] { Load(path); }, path + ":4:5",
+                            {"signal name 'w' is logged twice (first at " + path + ":3:5)"}));
 }
 
 TEST_F(LoaderErrorTest, FigureLineOfASignalNotLogged) {

@@ -46,7 +46,7 @@ const char* const kDiagram = R"(<diagram name="motor_speed">
 </diagram>)";
 
 TEST(LoaderTest, EvaluatesParametersInOrder) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram)).loaded;
   EXPECT_EQ(loaded.name, "motor_speed");
   ASSERT_EQ(loaded.parameters.size(), 3u);
@@ -55,11 +55,11 @@ TEST(LoaderTest, EvaluatesParametersInOrder) {
   EXPECT_EQ(loaded.parameters[0].unit, "rad/s");
   EXPECT_EQ(loaded.parameters[1].value, 105);
   EXPECT_EQ(loaded.parameters[1].expression, "3*omega0");
-  EXPECT_EQ(loaded.parameters[1].origin.where, files.dir() + "/d.xml:4:5");
+  EXPECT_EQ(loaded.parameters[1].origin.where, files.path() + "/d.xml:4:5");
 }
 
 TEST(LoaderTest, ConvertsBlockParametersByTheirDeclaredKind) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram)).loaded;
   EXPECT_EQ(Instance(loaded, "g").parameters.GetNumber("k"), 100);  // "a - b" is one number
   EXPECT_EQ(Instance(loaded, "p").parameters.GetVector("c"),
@@ -68,27 +68,27 @@ TEST(LoaderTest, ConvertsBlockParametersByTheirDeclaredKind) {
   EXPECT_EQ(Instance(loaded, "fan").parameters.GetInteger("n"), 5);
   EXPECT_EQ(Instance(loaded, "i").parameters.GetNumber("x0"), 0);  // the type's default
   EXPECT_EQ(Instance(loaded, "i").type, "Integrator");
-  EXPECT_EQ(Instance(loaded, "p").origin.where, files.dir() + "/d.xml:11:5");
+  EXPECT_EQ(Instance(loaded, "p").origin.where, files.path() + "/d.xml:11:5");
   // The blocks are built from those values.
   const LoadedFile file = Load(files.Write("d.xml", kDiagram));
   const Diagram::BlockEntry& gain = file.diagram.blocks()[0];
   EXPECT_EQ(gain.name, "g");
   EXPECT_EQ(dynamic_cast<const TestGain&>(*gain.block).k(), 100);
-  EXPECT_EQ(gain.origin.where, files.dir() + "/d.xml:10:5");
+  EXPECT_EQ(gain.origin.where, files.path() + "/d.xml:10:5");
 }
 
 TEST(LoaderTest, KeepsConnectionsWithTheirOrigins) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const LoadedFile file = Load(files.Write("d.xml", kDiagram));
   const auto& connections = file.diagram.connections();
   ASSERT_EQ(connections.size(), 6u);
   EXPECT_EQ(connections[1].from, "g.y");
   EXPECT_EQ(connections[1].to, "s.u1");
-  EXPECT_EQ(connections[1].origin.where, files.dir() + "/d.xml:18:5");
+  EXPECT_EQ(connections[1].origin.where, files.path() + "/d.xml:18:5");
 }
 
 TEST(LoaderTest, MapsSimulationSettings) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const SimulatorConfig config = Load(files.Write("d.xml", kDiagram)).loaded.config;
   EXPECT_EQ(config.solver, "dopri5");
   EXPECT_EQ(config.start, 0.5);
@@ -102,7 +102,7 @@ TEST(LoaderTest, MapsSimulationSettings) {
 }
 
 TEST(LoaderTest, SimulationDefaultsWithoutTheElement) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const LoadedDiagram loaded = Load(files.Write("d.xml", "<diagram/>")).loaded;
   const SimulatorConfig defaults;
   EXPECT_EQ(loaded.config.solver, defaults.solver);
@@ -112,7 +112,7 @@ TEST(LoaderTest, SimulationDefaultsWithoutTheElement) {
 }
 
 TEST(LoaderTest, CollectsLogRequests) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram)).loaded;
   ASSERT_EQ(loaded.logs.size(), 2u);
   EXPECT_EQ(loaded.logs[0].port, "i.y");
@@ -121,11 +121,11 @@ TEST(LoaderTest, CollectsLogRequests) {
   EXPECT_EQ(loaded.logs[1].element, 4);
   EXPECT_EQ(loaded.logs[1].name, "fan.y");  // without `as`, the signal is named by its port
   ASSERT_EQ(loaded.log_origins.size(), 2u);
-  EXPECT_EQ(loaded.log_origins[1].where, files.dir() + "/d.xml:26:5");
+  EXPECT_EQ(loaded.log_origins[1].where, files.path() + "/d.xml:26:5");
 }
 
 TEST(LoaderTest, OverridesReplaceParametersBeforeEvaluation) {
-  TestFiles files;
+  test_support::ScratchDir files;
   LoadOptions options;
   options.overrides = {{"omega0", "50"}, {"T_end", "beta1/10"}};
   const LoadedDiagram loaded = Load(files.Write("d.xml", kDiagram), options).loaded;
@@ -137,7 +137,7 @@ TEST(LoaderTest, OverridesReplaceParametersBeforeEvaluation) {
 }
 
 TEST(LoaderTest, LastOverrideOfANameWins) {
-  TestFiles files;
+  test_support::ScratchDir files;
   LoadOptions options;
   options.overrides = {{"omega0", "50"}, {"omega0", "40"}};
   EXPECT_EQ(Load(files.Write("d.xml", kDiagram), options).loaded.parameters[0].value, 40);

@@ -33,14 +33,14 @@ const std::string kModelPath = "tests/loader/data/models/first_order.xml";
 const std::string kDiagramPath = "tests/loader/data/diagrams/cascade_step.xml";
 
 TEST(ModelTest, ModelBlocksBecomeNestedSubsystems) {
-  const LoadedDiagram loaded = Load(SourceDir() + "/" + kDiagramPath).loaded;
+  const LoadedDiagram loaded = Load(test_support::SourceDir() + "/" + kDiagramPath).loaded;
   std::vector<std::string> names;
   for (const BlockInstance& instance : loaded.blocks) names.push_back(instance.full_name);
   EXPECT_EQ(names, (std::vector<std::string>{
                        "src", "plant/stage1/in", "plant/stage1/fb", "plant/stage1/err",
                        "plant/stage1/x", "plant/stage2/in", "plant/stage2/fb", "plant/stage2/err",
                        "plant/stage2/x", "shape", "fan"}));
-  const LoadedFile file = Load(SourceDir() + "/" + kDiagramPath);
+  const LoadedFile file = Load(test_support::SourceDir() + "/" + kDiagramPath);
   const Diagram& plant = Subsystem(file.diagram, "plant");
   EXPECT_EQ(plant.name(), "cascade");
   const Diagram& stage2 = Subsystem(plant, "stage2");
@@ -55,7 +55,7 @@ TEST(ModelTest, ModelBlocksBecomeNestedSubsystems) {
 }
 
 TEST(ModelTest, ParametersFlowThroughOverridesAndDefaults) {
-  const LoadedDiagram loaded = Load(SourceDir() + "/" + kDiagramPath).loaded;
+  const LoadedDiagram loaded = Load(test_support::SourceDir() + "/" + kDiagramPath).loaded;
   // tau1 = tau = 0.5 (override, evaluated in the diagram); tau2 = tau1/2 = 0.25 (default,
   // evaluated in the model); stage1 keeps k = 1, stage2 gets k = 2.
   EXPECT_EQ(Number(loaded, "plant/stage1/in", "k"), 1 / 0.5);
@@ -64,11 +64,11 @@ TEST(ModelTest, ParametersFlowThroughOverridesAndDefaults) {
   EXPECT_EQ(Number(loaded, "plant/stage2/fb", "k"), 1 / 0.25);
   // The origin of a block inside a model is in the model's file.
   EXPECT_EQ(FindInstance(loaded, "plant/stage2/x")->origin.where,
-            SourceDir() + "/" + kModelPath + ":16:5");
+            test_support::SourceDir() + "/" + kModelPath + ":16:5");
 }
 
 TEST(ModelTest, OverridesAreEvaluatedInTheInstantiatingFile) {
-  TestFiles files;
+  test_support::ScratchDir files;
   files.Write("m.xml", R"(<model>
   <parameters>
     <parameter name="a" value="1"/>
@@ -98,12 +98,12 @@ TEST(ModelTest, OverridesAreEvaluatedInTheInstantiatingFile) {
     <block name="m1" type="model" src="m.xml" b="a"/>
   </blocks>
 </diagram>)");
-  EXPECT_TRUE(FailsAt([&] { Load(diagram); }, diagram + ":3:5",
-                      {"block 'm1': parameter 'b': undefined name 'a'"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { Load(diagram); }, diagram + ":3:5",
+                                    {"block 'm1': parameter 'b': undefined name 'a'"}));
 }
 
 TEST(ModelTest, UnknownOverrideIsAnError) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const std::string model = files.Write("m.xml", R"(<model name="lag">
   <parameters>
     <parameter name="tau"/>
@@ -114,14 +114,14 @@ TEST(ModelTest, UnknownOverrideIsAnError) {
     <block name="m" type="model" src="m.xml" tau="1" gain="2"/>
   </blocks>
 </diagram>)");
-  EXPECT_TRUE(FailsAt([&] { Load(diagram); }, diagram + ":3:5",
-                      {"block 'm': model 'lag' (" + model +
-                       ") has no parameter 'gain' (its "
-                       "parameters: tau)"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { Load(diagram); }, diagram + ":3:5",
+                                    {"block 'm': model 'lag' (" + model +
+                                     ") has no parameter 'gain' (its "
+                                     "parameters: tau)"}));
 }
 
 TEST(ModelTest, ParameterWithoutDefaultMustBeGiven) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const std::string model = files.Write("m.xml", R"(<model name="lag">
   <parameters>
     <parameter name="tau"/>
@@ -132,13 +132,13 @@ TEST(ModelTest, ParameterWithoutDefaultMustBeGiven) {
     <block name="m" type="model" src="m.xml"/>
   </blocks>
 </diagram>)");
-  EXPECT_TRUE(
-      FailsAt([&] { Load(diagram); }, diagram + ":3:5",
-              {"block 'm': model 'lag' needs parameter 'tau' (declared at " + model + ":3:5)"}));
+  EXPECT_TRUE(test_support::FailsAt(
+      [&] { Load(diagram); }, diagram + ":3:5",
+      {"block 'm': model 'lag' needs parameter 'tau' (declared at " + model + ":3:5)"}));
 }
 
 TEST(ModelTest, ErrorsInsideAModelPointIntoTheModelFile) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const std::string model = files.Write("sub/m.xml", R"(<model>
   <blocks>
     <block name="g" type="Gain" k="1/0"/>
@@ -148,12 +148,12 @@ TEST(ModelTest, ErrorsInsideAModelPointIntoTheModelFile) {
       files.Write("d.xml",
                   "<diagram>\n <blocks>\n  <block name=\"outer\" type=\"model\" "
                   "src=\"sub/m.xml\"/>\n </blocks>\n</diagram>");
-  EXPECT_TRUE(FailsAt([&] { Load(diagram); }, model + ":3:5",
-                      {"block 'outer/g': parameter 'k': '1/0' is not finite"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { Load(diagram); }, model + ":3:5",
+                                    {"block 'outer/g': parameter 'k': '1/0' is not finite"}));
 }
 
 TEST(ModelTest, PathsAreRelativeToTheFileThatNamesTheModel) {
-  TestFiles files;
+  test_support::ScratchDir files;
   files.Write("lib/inner/leaf.xml", R"(<model><blocks>
     <block name="g" type="Gain" k="3"/>
   </blocks></model>)");
@@ -166,49 +166,51 @@ TEST(ModelTest, PathsAreRelativeToTheFileThatNamesTheModel) {
   const LoadedDiagram loaded = Load(diagram).loaded;
   ASSERT_EQ(loaded.blocks.size(), 1u);
   EXPECT_EQ(loaded.blocks[0].full_name, "mid/leaf/g");
-  EXPECT_EQ(loaded.blocks[0].origin.where, files.dir() + "/lib/inner/leaf.xml:2:5");
+  EXPECT_EQ(loaded.blocks[0].origin.where, files.path() + "/lib/inner/leaf.xml:2:5");
 }
 
 TEST(ModelTest, MissingModelFile) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const std::string diagram = files.Write("runs/d.xml", R"(<diagram>
   <blocks>
     <block name="ctrl" type="model" src="../models/nope.xml"/>
   </blocks>
 </diagram>)");
-  EXPECT_TRUE(FailsAt([&] { Load(diagram); }, diagram + ":3:5",
-                      {"block 'ctrl': model file '../models/nope.xml' not found (looked for '" +
-                       files.dir() + "/models/nope.xml')"}));
+  EXPECT_TRUE(test_support::FailsAt(
+      [&] { Load(diagram); }, diagram + ":3:5",
+      {"block 'ctrl': model file '../models/nope.xml' not found (looked for '" + files.path() +
+       "/models/nope.xml')"}));
 }
 
 TEST(ModelTest, ModelBlockNeedsSrcAndOnlyModelBlocksHaveOne) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const std::string diagram =
       files.Write("d.xml",
                   "<diagram>\n  <blocks>\n    <block name=\"m\" type=\"model\"/>\n"
                   "  </blocks>\n</diagram>");
-  EXPECT_TRUE(FailsAt([&] { Load(diagram); }, diagram + ":3:5",
-                      {"block 'm': a type=\"model\" block needs attribute 'src'"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { Load(diagram); }, diagram + ":3:5",
+                                    {"block 'm': a type=\"model\" block needs attribute 'src'"}));
   files.Write("d.xml",
               "<diagram>\n  <blocks>\n    <block name=\"g\" type=\"Gain\" src=\"m.xml\"/>"
               "\n  </blocks>\n</diagram>");
-  EXPECT_TRUE(FailsAt([&] { Load(diagram); }, diagram + ":3:5",
-                      {"block 'g': attribute 'src' belongs to type=\"model\" blocks only"}));
+  EXPECT_TRUE(
+      test_support::FailsAt([&] { Load(diagram); }, diagram + ":3:5",
+                            {"block 'g': attribute 'src' belongs to type=\"model\" blocks only"}));
 }
 
 TEST(ModelTest, DiagramFileIsNoModel) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const std::string other = files.Write("other.xml", "<diagram/>");
   const std::string diagram =
       files.Write("d.xml",
                   "<diagram>\n<blocks>\n<block name=\"m\" type=\"model\" src=\"other.xml\"/>\n"
                   "</blocks>\n</diagram>");
-  EXPECT_TRUE(FailsAt([&] { Load(diagram); }, diagram + ":3:1",
-                      {"block 'm': '" + other + "' is a <diagram>"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { Load(diagram); }, diagram + ":3:1",
+                                    {"block 'm': '" + other + "' is a <diagram>"}));
 }
 
 TEST(ModelTest, ModelThatIncludesItselfDirectly) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const std::string model = files.Write("m.xml", R"(<model>
   <blocks>
     <block name="again" type="model" src="m.xml"/>
@@ -218,13 +220,13 @@ TEST(ModelTest, ModelThatIncludesItselfDirectly) {
       files.Write("d.xml",
                   "<diagram><blocks>\n  <block name=\"top\" type=\"model\" src=\"m.xml\"/>\n"
                   "</blocks></diagram>");
-  EXPECT_TRUE(FailsAt(
+  EXPECT_TRUE(test_support::FailsAt(
       [&] { Load(diagram); }, model + ":3:5",
       {"block 'top/again': model '" + model + "' includes itself: " + model + " -> " + model}));
 }
 
 TEST(ModelTest, ModelThatIncludesItselfThroughAChain) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const std::string a = files.Write("a.xml", R"(<model><blocks>
   <block name="b" type="model" src="sub/b.xml"/>
 </blocks></model>)");
@@ -236,13 +238,13 @@ TEST(ModelTest, ModelThatIncludesItselfThroughAChain) {
       files.Write("d.xml",
                   "<diagram><blocks>\n  <block name=\"a\" type=\"model\" src=\"a.xml\"/>\n"
                   "</blocks></diagram>");
-  EXPECT_TRUE(FailsAt(
+  EXPECT_TRUE(test_support::FailsAt(
       [&] { Load(diagram); }, b + ":3:3",
       {"block 'a/b/a': model '" + a + "' includes itself: " + a + " -> " + b + " -> " + a}));
 }
 
 TEST(ModelTest, OneModelFileServesInstancesWithDifferentParameters) {
-  TestFiles files;
+  test_support::ScratchDir files;
   files.Write("m.xml", R"(<model><parameters><parameter name="k"/></parameters><blocks>
   <block name="g" type="Gain" k="k"/>
 </blocks></model>)");
@@ -256,7 +258,7 @@ TEST(ModelTest, OneModelFileServesInstancesWithDifferentParameters) {
 }
 
 TEST(ModelTest, BareNamesAreForModelsOnly) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const std::string model = files.Write("m.xml", R"(<model>
   <ports><inport name="u"/><outport name="y"/></ports>
   <blocks><block name="g" type="Gain" k="1"/></blocks>
@@ -271,8 +273,8 @@ TEST(ModelTest, BareNamesAreForModelsOnly) {
     <connect from="u" to="m.u"/>
   </connections>
 </diagram>)");
-  EXPECT_TRUE(FailsAt([&] { Load(diagram); }, diagram + ":4:5",
-                      {"bad port reference 'u': expected 'block.port'"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { Load(diagram); }, diagram + ":4:5",
+                                    {"bad port reference 'u': expected 'block.port'"}));
 }
 
 // In cascade_step.xml: plant (cascade, tau1 = tau = 0.5) holds stage1 (tau = tau1) and stage2
@@ -280,7 +282,7 @@ TEST(ModelTest, BareNamesAreForModelsOnly) {
 LoadedDiagram LoadCascade(std::vector<std::pair<std::string, std::string>> overrides) {
   LoadOptions options;
   options.overrides = std::move(overrides);
-  return Load(SourceDir() + "/" + kDiagramPath, options).loaded;
+  return Load(test_support::SourceDir() + "/" + kDiagramPath, options).loaded;
 }
 
 TEST(ModelTest, AnOverrideReachesAModelInstanceParameter) {
@@ -308,23 +310,23 @@ TEST(ModelTest, AnInstanceOverrideIsEvaluatedWhereTheInstanceIsWritten) {
 }
 
 TEST(ModelTest, AnOverrideThatNamesNothingSaysWhatExists) {
-  EXPECT_TRUE(FailsAt(
+  EXPECT_TRUE(test_support::FailsAt(
       [] {
         LoadCascade({{"plant/stage9.k", "1"}});
       },
-      SourceDir() + "/" + kDiagramPath + ":4:1",
+      test_support::SourceDir() + "/" + kDiagramPath + ":4:1",
       {"--set plant/stage9.k=1", "no block 'plant/stage9'", "plant/stage1/x"}));
-  EXPECT_TRUE(FailsAt(
+  EXPECT_TRUE(test_support::FailsAt(
       [] {
         LoadCascade({{"plant.nothing", "1"}});
       },
-      SourceDir() + "/" + kDiagramPath + ":12:5",
+      test_support::SourceDir() + "/" + kDiagramPath + ":12:5",
       {"model 'cascade'", "has no parameter 'nothing'", "tau1, tau2"}));
-  EXPECT_TRUE(FailsAt(
+  EXPECT_TRUE(test_support::FailsAt(
       [] {
         LoadCascade({{"plant/stage1/x.nothing", "1"}});
       },
-      SourceDir() + "/" + kModelPath + ":16:5",
+      test_support::SourceDir() + "/" + kModelPath + ":16:5",
       {"block 'plant/stage1/x'", "has no parameter 'nothing'"}));
 }
 

@@ -102,7 +102,9 @@ void ExpectSameTree(const Diagram& loaded, const Diagram& built) {
   }
 }
 
-std::string DataDiagram() { return SourceDir() + "/tests/loader/data/diagrams/cascade_step.xml"; }
+std::string DataDiagram() {
+  return test_support::SourceDir() + "/tests/loader/data/diagrams/cascade_step.xml";
+}
 
 TEST(RoundTripTest, SameDiagramTree) { ExpectSameTree(Load(DataDiagram()).diagram, CascadeStep()); }
 

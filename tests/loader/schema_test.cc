@@ -4,40 +4,27 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 
 #include "blocks/standard_blocks.h"
 #include "core/loader/spec_parser.h"
 #include "core/loader/xml_source.h"
 #include "tests/loader/loader_test_util.h"
+#include "tests/support/xml_schema.h"
 
 namespace blocksim::loader_test {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Validation {
-  bool valid = false;
-  std::string output;
-};
-
-Validation Validate(const std::string& file) {
-  const std::string command =
-      "xmllint --noout --schema '" + SourceDir() + "/docs/diagram.xsd' '" + file + "' 2>&1";
-  Validation result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 256> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  result.valid = pclose(pipe) == 0;
-  return result;
+// Validates `file` against docs/diagram.xsd.
+test_support::SchemaValidation Validate(const std::string& file) {
+  return test_support::ValidateAgainstSchema("diagram.xsd", file);
 }
 
 std::vector<std::string> XmlFilesUnder(const std::string& relative) {
   std::vector<std::string> files;
-  const fs::path dir = fs::path(SourceDir()) / relative;
+  const fs::path dir = fs::path(test_support::SourceDir()) / relative;
   if (!fs::is_directory(dir)) return files;
   for (const auto& entry : fs::recursive_directory_iterator(dir)) {
     if (entry.is_regular_file() && entry.path().extension() == ".xml") {
@@ -52,15 +39,17 @@ TEST(SchemaTest, TestDataValidates) {
   const std::vector<std::string> files = XmlFilesUnder("tests/loader/data");
   ASSERT_FALSE(files.empty());
   for (const std::string& file : files) {
-    const Validation validation = Validate(file);
+    const test_support::SchemaValidation validation = Validate(file);
     EXPECT_TRUE(validation.valid) << validation.output;
   }
 }
 
 TEST(SchemaTest, ShippedDiagramsAndModelsValidate) {
   for (const std::string folder : {"diagrams", "models"}) {
-    for (const std::string& file : XmlFilesUnder(folder)) {
-      const Validation validation = Validate(file);
+    const std::vector<std::string> files = XmlFilesUnder(folder);
+    ASSERT_FALSE(files.empty()) << folder;
+    for (const std::string& file : files) {
+      const test_support::SchemaValidation validation = Validate(file);
       EXPECT_TRUE(validation.valid) << validation.output;
     }
   }
@@ -85,7 +74,7 @@ TEST(SchemaTest, ShippedDiagramsLoadAndCompileWithTheStandardBlocks) {
 }
 
 TEST(SchemaTest, RejectsWhatTheLoaderRejectsForItsStructure) {
-  TestFiles files;
+  test_support::ScratchDir files;
   const std::vector<std::string> invalid = {
       "<diagram><blocs/></diagram>",
       "<diagram><blocks/><parameters/></diagram>",

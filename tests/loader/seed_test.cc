@@ -44,7 +44,7 @@ class DiagramSeedTest : public testing::Test {
 </blocks></diagram>)");
   }
 
-  TestFiles files_;
+  test_support::ScratchDir files_;
 };
 
 TEST_F(DiagramSeedTest, UnsetSeedsComeFromTheRunSeedAndTheFullName) {

@@ -26,8 +26,8 @@ TEST(XmlSourceTest, ColumnsCountCharactersNotBytes) {
 }
 
 TEST(XmlSourceTest, MissingFileNamesThePath) {
-  EXPECT_TRUE(FailsAt([] { XmlSource::Read("no/such/file.xml"); }, "no/such/file.xml",
-                      {"cannot open 'no/such/file.xml'"}));
+  EXPECT_TRUE(test_support::FailsAt([] { XmlSource::Read("no/such/file.xml"); }, "no/such/file.xml",
+                                    {"cannot open 'no/such/file.xml'"}));
 }
 
 TEST(XmlTreeTest, ElementsKeepTheOriginOfTheirOpeningBracket) {
@@ -45,20 +45,20 @@ TEST(XmlTreeTest, ElementsKeepTheOriginOfTheirOpeningBracket) {
 TEST(XmlTreeTest, MalformedXmlIsReportedWhereTheParserStopped) {
   // The parser notices the mismatch at the name in "</a>": line 3, column 3.
   const XmlSource source("f.xml", "<a>\n  <b>\n</a>");
-  EXPECT_TRUE(FailsAt([&] { ParseXml(source); }, "f.xml:3:3",
-                      {"malformed XML", "Start-end tags mismatch"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { ParseXml(source); }, "f.xml:3:3",
+                                    {"malformed XML", "Start-end tags mismatch"}));
 }
 
 TEST(XmlTreeTest, RejectsRepeatedAttributes) {
   const XmlSource source("f.xml", "<a>\n <b k=\"1\" k=\"2\"/></a>");
-  EXPECT_TRUE(
-      FailsAt([&] { ParseXml(source); }, "f.xml:2:2", {"attribute 'k' of <b> is given twice"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { ParseXml(source); }, "f.xml:2:2",
+                                    {"attribute 'k' of <b> is given twice"}));
 }
 
 TEST(XmlTreeTest, RejectsTextContentAtTheText) {
   const XmlSource source("f.xml", "<a>\n  <b>  oops</b></a>");
-  EXPECT_TRUE(
-      FailsAt([&] { ParseXml(source); }, "f.xml:2:6", {"unexpected text in <b>", "attributes"}));
+  EXPECT_TRUE(test_support::FailsAt([&] { ParseXml(source); }, "f.xml:2:6",
+                                    {"unexpected text in <b>", "attributes"}));
 }
 
 TEST(XmlTreeTest, IgnoresCommentsAndBlankText) {

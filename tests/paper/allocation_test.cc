@@ -3,20 +3,18 @@
 
 #include <gtest/gtest.h>
 
-#include <cstdlib>
-
 #include "blocks/standard_blocks.h"
 #include "core/loader/diagram_loader.h"
 #include "core/simulator.h"
 #include "tests/core/allocation_counter.h"
+#include "tests/support/source_tree.h"
 
 namespace blocksim {
 namespace {
 
 TEST(PaperAllocations, NoneDuringTheNoisyDisturbanceRun) {
-  const char* root = std::getenv("BLOCKSIM_SOURCE_DIR");
-  LoadedFile file = LoadDiagram(std::string(root ? root : ".") + "/diagrams/paper/fig5_noise.xml",
-                                StandardBlocks());
+  LoadedFile file =
+      LoadDiagram(test_support::SourceDir() + "/diagrams/paper/fig5_noise.xml", StandardBlocks());
   file.loaded.config.stop = 6.0;  // past the load step at 5 s
   CompiledModel model = CompileLoaded(std::move(file.diagram), file.loaded);
   Simulator simulator(model, file.loaded.config, file.loaded.logs);

@@ -1,20 +1,19 @@
 #include "tests/paper/paper_run.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <optional>
 
 #include "blocks/standard_blocks.h"
 #include "core/loader/diagram_loader.h"
 #include "core/simulator.h"
+#include "tests/support/source_tree.h"
 
 namespace blocksim::testing {
 namespace {
 
 std::string DiagramPath(const std::string& name) {
-  const char* root = std::getenv("BLOCKSIM_SOURCE_DIR");
-  return std::string(root ? root : ".") + "/diagrams/paper/" + name + ".xml";
+  return test_support::SourceDir() + "/diagrams/paper/" + name + ".xml";
 }
 
 PaperRun Run(const std::string& name, std::optional<double> step = std::nullopt) {

@@ -10,4 +10,4 @@ blocksim_test(NAME renderer_tests
     stroke_test.cc
     text_test.cc
     ticks_test.cc
-  DEPS blocksim::renderer PNG::PNG)
+  DEPS blocksim_test_support blocksim::renderer PNG::PNG)

@@ -11,6 +11,7 @@
 #include "renderer/gl_canvas.h"
 #include "renderer/layout.h"
 #include "tests/renderer/png_reader.h"
+#include "tests/support/scratch_dir.h"
 
 namespace blocksim::renderer {
 namespace {
@@ -23,17 +24,9 @@ bool IsRed(const Color& c) { return c.r > 200 && c.g < 120 && c.b < 120; }
 
 class RenderTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("blocksim_render_test_" +
-            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  std::string Path(const std::string& name) const { return scratch_.path() + "/" + name; }
 
-  std::string Path(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
+  test_support::ScratchDir scratch_;
 };
 
 // One axes with fixed limits [0, 1] x [0, 1], no grid, no legend.
@@ -195,7 +188,7 @@ TEST_F(RenderTest, SameFigureSameBytes) {
   // The file holds what RenderImage returns.
   EXPECT_EQ(testing::ReadPng(Path("a.png")).rgba, RenderImage(figure).rgba);
   // Only the two PNGs: no temporary file left behind.
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator{}), 2);
+  EXPECT_EQ(std::distance(fs::directory_iterator(scratch_.path()), fs::directory_iterator{}), 2);
 }
 
 TEST_F(RenderTest, UnwritablePathIsAnError) {

@@ -19,4 +19,4 @@ blocksim_test(NAME study_file_tests
     study_errors_test.cc
     study_file_util.cc
     study_parser_test.cc
-  DEPS blocksim::loader blocksim::blocks)
+  DEPS blocksim_test_support blocksim::loader blocksim::blocks)

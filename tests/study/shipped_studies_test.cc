@@ -7,8 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,33 +18,22 @@
 #include "core/loader/xml_source.h"
 #include "core/study/study_runs.h"
 #include "tests/study/study_file_util.h"
+#include "tests/support/xml_schema.h"
 
 namespace blocksim::study_test {
 namespace {
 
 namespace fs = std::filesystem;
 
-struct Validation {
-  bool valid = false;
-  std::string output;
-};
-
-Validation Validate(const std::string& file) {
-  const std::string command =
-      "xmllint --noout --schema '" + SourceDir() + "/docs/study.xsd' '" + file + "' 2>&1";
-  Validation result;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return result;
-  std::array<char, 256> buffer;
-  while (fgets(buffer.data(), buffer.size(), pipe)) result.output += buffer.data();
-  result.valid = pclose(pipe) == 0;
-  return result;
+// Validates `file` against docs/study.xsd.
+test_support::SchemaValidation Validate(const std::string& file) {
+  return test_support::ValidateAgainstSchema("study.xsd", file);
 }
 
 // The study files of a folder (not its subfolders, where the diagrams they name may live).
 std::vector<std::string> StudiesIn(const std::string& relative) {
   std::vector<std::string> files;
-  for (const auto& entry : fs::directory_iterator(fs::path(SourceDir()) / relative)) {
+  for (const auto& entry : fs::directory_iterator(fs::path(test_support::SourceDir()) / relative)) {
     if (entry.is_regular_file() && entry.path().extension() == ".xml") {
       files.push_back(fs::path(relative) / entry.path().filename());
     }
@@ -62,19 +49,13 @@ std::vector<std::string> AllStudies() {
   return files;
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(ShippedStudiesTest, ValidateAgainstTheSchemaAndParse) {
   ASSERT_GE(StudiesIn("studies/paper").size(), 3u);
   for (const std::string& file : AllStudies()) {
-    const Validation validation = Validate(SourceDir() + "/" + file);
+    const test_support::SchemaValidation validation =
+        Validate(test_support::SourceDir() + "/" + file);
     EXPECT_TRUE(validation.valid) << validation.output;
-    EXPECT_NO_THROW(ParseStudy(XmlSource::Read(SourceDir() + "/" + file))) << file;
+    EXPECT_NO_THROW(ParseStudy(XmlSource::Read(test_support::SourceDir() + "/" + file))) << file;
   }
 }
 
@@ -120,11 +101,12 @@ TEST(ShippedStudiesTest, RunsLoadOnTheirDiagramsWithEveryNameAndSignalFound) {
   // The check has teeth: a name the diagram lacks makes the load fail.
   RunPoint misnamed;
   misnamed.values = {{"nleso.omega00", 35}};
-  EXPECT_THROW(LoadDiagram(SourceDir() + "/diagrams/paper/fig4_disturbance.xml", StandardBlocks(),
-                           RunOptions(misnamed)),
+  EXPECT_THROW(LoadDiagram(test_support::SourceDir() + "/diagrams/paper/fig4_disturbance.xml",
+                           StandardBlocks(), RunOptions(misnamed)),
                Error);
   for (const std::string& file : AllStudies()) {
-    const StudyDefinition study = ParseStudy(XmlSource::Read(SourceDir() + "/" + file)).definition;
+    const StudyDefinition study =
+        ParseStudy(XmlSource::Read(test_support::SourceDir() + "/" + file)).definition;
     const int runs = RunCount(study);
     for (const int k : {0, runs - 1}) {
       try {
@@ -147,7 +129,8 @@ TEST(ShippedStudiesTest, RunsLoadOnTheirDiagramsWithEveryNameAndSignalFound) {
 // "`studies/paper/omega0_sweep.xml`:" for the whole file, "From `...`:" for whole lines
 // of it.
 TEST(ShippedStudiesTest, DocumentationExamplesAreTheseFilesVerbatim) {
-  std::istringstream doc(ReadFile(SourceDir() + "/docs/study-format.md"));
+  std::istringstream doc(
+      test_support::ReadFile(test_support::SourceDir() + "/docs/study-format.md"));
   std::vector<std::string> shown;
   std::string previous;  // the last non-blank line before a block
   for (std::string line; std::getline(doc, line);) {
@@ -162,7 +145,7 @@ TEST(ShippedStudiesTest, DocumentationExamplesAreTheseFilesVerbatim) {
     const std::string file = previous.substr(open + 1, close - open - 1);
     std::string block;
     for (std::string text; std::getline(doc, text) && text != "```";) block += text + "\n";
-    const std::string text = ReadFile(SourceDir() + "/" + file);
+    const std::string text = test_support::ReadFile(test_support::SourceDir() + "/" + file);
     if (previous.starts_with("From ")) {
       EXPECT_NE(("\n" + text).find("\n" + block), std::string::npos)
           << "not whole lines of " << file << ":\n"

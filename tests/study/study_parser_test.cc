@@ -14,13 +14,14 @@ namespace blocksim::study_test {
 namespace {
 
 TEST(StudyParserTest, EveryConstruct) {
-  const std::string path = SourceDir() + "/tests/study/data/all_constructs.xml";
+  const std::string path = test_support::SourceDir() + "/tests/study/data/all_constructs.xml";
   const StudySpec spec = ParseStudy(XmlSource::Read(path));
   const StudyDefinition& study = spec.definition;
   EXPECT_EQ(study.name, "all_constructs");
-  EXPECT_EQ(study.diagram, (std::filesystem::path(SourceDir()) / "diagrams/paper/fig5_noise.xml")
-                               .lexically_normal()
-                               .string());
+  EXPECT_EQ(study.diagram,
+            (std::filesystem::path(test_support::SourceDir()) / "diagrams/paper/fig5_noise.xml")
+                .lexically_normal()
+                .string());
   EXPECT_EQ(study.seed, 42u);
 
   ASSERT_EQ(study.grids.size(), 2u);
@@ -65,7 +66,7 @@ TEST(StudyParserTest, EveryConstruct) {
 }
 
 TEST(StudyParserTest, EveryPartKeepsItsOrigin) {
-  const std::string path = SourceDir() + "/tests/study/data/all_constructs.xml";
+  const std::string path = test_support::SourceDir() + "/tests/study/data/all_constructs.xml";
   const StudySpec spec = ParseStudy(XmlSource::Read(path));
   EXPECT_EQ(spec.path, path);
   EXPECT_EQ(spec.OriginOf({StudySection::kStudy, 0, -1}).where, path + ":5:1");
@@ -125,7 +126,8 @@ TEST(StudyParserTest, RangesListsAndMethods) {
 
 TEST(StudyParserTest, SeedsWithoutParametersVaryTheRunSeed) {
   const StudyDefinition study =
-      ParseStudy(XmlSource::Read(SourceDir() + "/tests/study/data/run_seeds.xml")).definition;
+      ParseStudy(XmlSource::Read(test_support::SourceDir() + "/tests/study/data/run_seeds.xml"))
+          .definition;
   ASSERT_TRUE(study.seeds);
   EXPECT_EQ(study.seeds->count, 20);
   EXPECT_TRUE(study.seeds->parameters.empty());
