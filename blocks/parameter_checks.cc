@@ -19,8 +19,10 @@ std::vector<int> CheckWidths(const std::string& type, std::vector<int> widths,
                              const std::string& name) {
   if (widths.empty()) FailParameter(type, name, "must list at least one width, got none");
   for (int width : widths) {
-    if (width < 1) {
-      FailParameter(type, name, "must hold widths of at least 1, got " + std::to_string(width));
+    if (!PortWidth().Holds(width)) {
+      FailParameter(type, name,
+                    "must hold widths from 1 to " + std::to_string(kMaxPortWidth) + ", got " +
+                        std::to_string(width));
     }
   }
   return widths;

@@ -43,6 +43,12 @@ ParameterRule InRange(double low, double high) {
           "must be from " + FormatNumber(low) + " to " + FormatNumber(high)};
 }
 
+ParameterRule PortWidth() {
+  return {[](double v) { return v >= 1 && v <= kMaxPortWidth; },
+          {},
+          "must be a width from 1 to " + FormatNumber(kMaxPortWidth)};
+}
+
 ParameterRule OneOf(std::vector<std::string> choices) {
   std::vector<std::string> quoted;
   for (const std::string& choice : choices) quoted.push_back('"' + choice + '"');

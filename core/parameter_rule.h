@@ -25,6 +25,10 @@ ParameterRule NonNegative();  // 0 <= v < inf
 ParameterRule NonZero();      // finite and not 0
 ParameterRule AtLeast(double minimum);           // minimum <= v < inf
 ParameterRule InRange(double low, double high);  // low <= v <= high
+// A signal's width: 1 <= v <= kMaxPortWidth. The limit keeps a typo from asking for gigabytes
+// (a million doubles is 8 MB per vector; a block holds several) before anything could say so.
+inline constexpr int kMaxPortWidth = 1'000'000;
+ParameterRule PortWidth();
 ParameterRule OneOf(std::vector<std::string> choices);
 ParameterRule AnyText();
 

@@ -1,5 +1,7 @@
 #include "blocks/adrc/adrc_law.h"
 
+#include "blocks/adrc/adrc_order.h"
+
 namespace blocksim {
 namespace {
 
@@ -7,7 +9,7 @@ const ParameterTable<AdrcLawSettings>& Table() {
   using S = AdrcLawSettings;
   static const ParameterTable<S> table(
       "AdrcLaw",
-      {Field("order", &S::order, "", "n: the estimate xhat has n + 1 elements").Rule(AtLeast(1)),
+      {Field("order", &S::order, "", "n: the estimate xhat has n + 1 elements").Rule(AdrcOrder()),
        Field("b0", &S::b0, "", "the observer's input gain").Rule(NonZero()).Required(),
        Field("form", &S::form, "",
              "\"printed\": u0 - xhat_{n+1}/b0 (eq. 37); \"standard\": (u0 - xhat_{n+1})/b0")

@@ -23,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "blocks/adrc/adrc_order.h"
 #include "core/block.h"
 #include "core/parameter_table.h"
 
@@ -43,7 +44,7 @@ std::vector<ParameterField<Settings>> EsoFields(const std::string& beta_rule) {
   return {
       Field<Settings>("order", &EsoSettings::order, "",
                       "n, the plant's relative degree; the observer has n + 1 states")
-          .Rule(InRange(1, 64)),
+          .Rule(AdrcOrder()),
       Field<Settings>("w0", &EsoSettings::w0, "rad/s",
                       "observer bandwidth, used when beta is empty")
           .Rule(NonNegative()),

@@ -9,7 +9,7 @@ const ParameterTable<ZeroOrderHoldSettings>& Table() {
       "ZeroOrderHold",
       {Field("period", &S::period, "s", "the time between samples").Rule(Positive()),
        Field("offset", &S::offset, "s", "the time of the first sample").Rule(NonNegative()),
-       Field("width", &S::width, "", "the width of u and y").Rule(AtLeast(1))});
+       Field("width", &S::width, "", "the width of u and y").Rule(PortWidth())});
   return table;
 }
 

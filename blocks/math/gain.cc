@@ -6,7 +6,7 @@ namespace {
 const ParameterTable<GainSettings>& Table() {
   static const ParameterTable<GainSettings> table(
       "Gain", {Field("k", &GainSettings::k, "", "the gain"),
-               Field("width", &GainSettings::width, "", "the width of u and y").Rule(AtLeast(1))});
+               Field("width", &GainSettings::width, "", "the width of u and y").Rule(PortWidth())});
   return table;
 }
 

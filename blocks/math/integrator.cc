@@ -10,7 +10,7 @@ const ParameterTable<IntegratorSettings>& Table() {
   static const ParameterTable<S> table(
       "Integrator",
       {Field("x0", &S::x0, "", "the initial value: one value for all elements, or one per element"),
-       Field("width", &S::width, "", "the width of u and y").Rule(AtLeast(1))});
+       Field("width", &S::width, "", "the width of u and y").Rule(PortWidth())});
   return table;
 }
 

@@ -10,7 +10,7 @@ const ParameterTable<ProductSettings>& Table() {
       "Product",
       {Field("ops", &ProductSettings::ops, "", "one '*' or '/' per input, e.g. \"*/\" for u1 / u2"),
        Field("width", &ProductSettings::width, "", "the width of every input and of y")
-           .Rule(AtLeast(1))});
+           .Rule(PortWidth())});
   return table;
 }
 

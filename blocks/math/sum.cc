@@ -10,7 +10,7 @@ const ParameterTable<SumSettings>& Table() {
       "Sum",
       {Field("signs", &SumSettings::signs, "", "one '+' or '-' per input, e.g. \"+-\" for u1 - u2"),
        Field("width", &SumSettings::width, "", "the width of every input and of y")
-           .Rule(AtLeast(1))});
+           .Rule(PortWidth())});
   return table;
 }
 

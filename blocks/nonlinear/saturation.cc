@@ -12,7 +12,7 @@ const ParameterTable<SaturationSettings>& Table() {
       "Saturation",
       {Field("lower", &S::lower, "", "the lower limit, below upper (may be -inf)").Rule(NotNan()),
        Field("upper", &S::upper, "", "the upper limit, above lower (may be inf)").Rule(NotNan()),
-       Field("width", &S::width, "", "the width of u and y").Rule(AtLeast(1))});
+       Field("width", &S::width, "", "the width of u and y").Rule(PortWidth())});
   return table;
 }
 

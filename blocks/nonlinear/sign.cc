@@ -5,7 +5,7 @@ namespace {
 
 const ParameterTable<SignSettings>& Table() {
   static const ParameterTable<SignSettings> table(
-      "Sign", {Field("width", &SignSettings::width, "", "the width of u and y").Rule(AtLeast(1))});
+      "Sign", {Field("width", &SignSettings::width, "", "the width of u and y").Rule(PortWidth())});
   return table;
 }
 

@@ -82,6 +82,29 @@ TEST(AllBlocks, RequiredParametersAreRequired) {
   }
 }
 
+// No integer parameter (a width, an order, a count) takes a size that would allocate gigabytes
+// before the run could start: 1e8 is refused, and the error names the parameter and the type.
+TEST(AllBlocks, SizesAreBounded) {
+  const BlockRegistry& registry = StandardBlocks();
+  int integers = 0;
+  for (const BlockType* type : registry.All()) {
+    for (const ParameterSpec& spec : type->parameters) {
+      if (spec.kind != ParameterKind::kInteger) continue;
+      ++integers;
+      Parameters huge = type->example;
+      huge.Set(spec.name, 1e8);
+      try {
+        registry.Make(type->name, huge);
+        ADD_FAILURE() << type->name << " builds with " << spec.name << " = 1e8";
+      } catch (const ParameterError& e) {
+        EXPECT_EQ(e.parameter(), spec.name) << e.message();
+        EXPECT_NE(e.message().find(type->name), std::string::npos) << e.message();
+      }
+    }
+  }
+  EXPECT_GT(integers, 5);  // the widths of the primitives and the orders of the ADRC blocks
+}
+
 // Declares y from the state only, yet reads u.
 class ReadsUndeclaredInput final : public Block {
  public:
