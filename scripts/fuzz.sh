@@ -1,23 +1,19 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets of tests/fuzz in build-fuzz/ (clang, ASan, UBSan) and runs them
-# for SECONDS in all (default 120): three quarters for fuzz_loader, the rest for
-# fuzz_expression. Inputs that crash, hang (10 s), leak or use more than 2 GB are written to
-# build-fuzz/fuzz/findings/, and the script then exits non-zero.
+# Builds the libFuzzer targets of tests/fuzz in build-sanitize/ (clang, ASan, UBSan;
+# scripts/sanitized-build.sh) and runs them for SECONDS in all (default 120): three quarters for
+# fuzz_loader, the rest for fuzz_expression. Inputs that crash, hang (10 s), leak or use more than 2 GB are written to
+# build-sanitize/fuzz/findings/, and the script then exits non-zero.
 #   bash scripts/fuzz.sh        # 2 minutes, as CI runs it
 #   bash scripts/fuzz.sh 600    # 10 minutes
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-120}"
 
-CC=clang-14 CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DBLOCKSIM_FUZZ=ON -DBLOCKSIM_BUILD_BENCH=OFF \
-  -DBLOCKSIM_WERROR=ON > /dev/null
-cmake --build build-fuzz -j2 --target fuzz_loader fuzz_expression
+bash scripts/sanitized-build.sh fuzz_loader fuzz_expression
 
 # The corpus keeps what earlier runs found; the seeds are copied in afresh each time, so a new
 # or changed diagram in the repository is always among them.
-work=build-fuzz/fuzz
+work=build-sanitize/fuzz
 mkdir -p "$work/corpus/loader" "$work/corpus/expression" "$work/findings"
 for file in diagrams/*/*.xml models/*.xml tests/loader/data/*/*.xml tests/fuzz/seeds/*.xml; do
   cp "$file" "$work/corpus/loader/seed_${file//\//_}"
@@ -31,7 +27,7 @@ status=0
 run() {
   local target="$1" time="$2" max_len="$3" dict="$4"
   echo "== $target for ${time}s"
-  "build-fuzz/tests/fuzz/$target" "$work/corpus/${target#fuzz_}" -dict="$dict" \
+  "build-sanitize/tests/fuzz/$target" "$work/corpus/${target#fuzz_}" -dict="$dict" \
     -max_total_time="$time" -max_len="$max_len" -timeout=10 -rss_limit_mb=2048 \
     -artifact_prefix="$work/findings/$target-" -print_final_stats=1 || status=1
 }

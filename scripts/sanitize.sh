@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds blocksim with clang, AddressSanitizer (which brings LeakSanitizer on Linux) and
-# UndefinedBehaviorSanitizer in build-sanitize/, then runs every test under them. Any report
-# fails the run; leaks inside Mesa are suppressed by tests/sanitizers/lsan.supp.
+# UndefinedBehaviorSanitizer in build-sanitize/ (scripts/sanitized-build.sh), then runs every
+# test under them. Any report fails the run; leaks inside Mesa are suppressed by
+# tests/sanitizers/lsan.supp.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root="$(pwd)"
@@ -13,11 +14,5 @@ ASAN_OPTIONS+=":check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
 
-# -O1 keeps stack traces exact and the paper's long runs bearable; no NDEBUG, so that Eigen's
-# bounds assertions stay on. The benchmarks are left out: they test speed, not correctness.
-CC=clang-14 CXX=clang++-14 cmake -S . -B build-sanitize -G Ninja \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" \
-  -DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DBLOCKSIM_SANITIZE=address,undefined \
-  -DBLOCKSIM_BUILD_BENCH=OFF -DBLOCKSIM_WERROR=ON
-cmake --build build-sanitize -j2
+bash scripts/sanitized-build.sh
 ctest --test-dir build-sanitize --output-on-failure -j2
