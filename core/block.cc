@@ -39,6 +39,7 @@ int Block::FindOutput(std::string_view name) const { return FindPort(outputs_, n
 void Block::CalcDerivatives(const Context&, VectorRef) const {}
 void Block::CalcDiscreteUpdate(const Context&, VectorRef) const {}
 void Block::CalcZeroCrossings(const Context&, VectorRef) const {}
+bool Block::CalcStateReset(const Context&, VectorRef) const { return false; }
 double Block::NextTimeEvent(double) const { return kNever; }
 
 int Block::DeclareInput(std::string name, int width, std::string unit) {

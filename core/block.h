@@ -42,6 +42,8 @@ class Block {
   const SampleTime& sample_time() const { return sample_time_; }
 
   int num_zero_crossings() const { return num_zero_crossings_; }
+  // Whether the block may change its continuous state at an event (CalcStateReset).
+  bool has_state_reset() const { return has_state_reset_; }
 
   // Writes output `port` at the context's point. Reads only the inputs the port declares as
   // feedthrough (the engine orders evaluation by that declaration).
@@ -55,6 +57,12 @@ class Block {
 
   // Writes the zero-crossing functions; the engine locates sign changes inside a step.
   virtual void CalcZeroCrossings(const Context& context, VectorRef functions) const;
+
+  // The reset map: called at a major step at which one of the block's zero crossings changed
+  // mode (context.previous_mode() holds the modes before), after the modes are updated. `state`
+  // starts as the block's continuous state; a block that jumps overwrites it and returns true.
+  // The engine then evaluates again and restarts the solver from the new state.
+  virtual bool CalcStateReset(const Context& context, VectorRef state) const;
 
   // The first time strictly after `time` at which the block switches by itself (a step's switch
   // time), so that a major step lands on it; infinity when there is none.
@@ -72,6 +80,8 @@ class Block {
   void DeclareDiscreteState(Eigen::VectorXd initial, SampleTime sample_time,
                             std::vector<std::string> names = {});
   void DeclareZeroCrossings(int count);
+  // The block overrides CalcStateReset; it needs continuous states and zero crossings.
+  void DeclareStateReset() { has_state_reset_ = true; }
 
  private:
   std::string type_;
@@ -83,6 +93,7 @@ class Block {
   std::vector<std::string> xd_names_;
   SampleTime sample_time_;
   int num_zero_crossings_ = 0;
+  bool has_state_reset_ = false;
 };
 
 inline constexpr double kNever = std::numeric_limits<double>::infinity();

@@ -1,5 +1,6 @@
 #include "core/compiled_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -175,6 +176,28 @@ bool CompiledModel::UpdateDiscreteStates(RunState& state) const {
     std::copy_n(next.begin() + slots.discrete_offset, slots.discrete_size,
                 discrete.begin() + slots.discrete_offset);
   }
+  return true;
+}
+
+bool CompiledModel::ModesChanged(const RunState& state, int leaf) const {
+  const int offset = leaves_[leaf].slots.mode_offset;
+  const int count = state.block(leaf).num_zero_crossings();
+  const std::vector<double>& modes = state.modes();
+  const std::vector<double>& previous = state.previous_modes();
+  return !std::equal(modes.begin() + offset, modes.begin() + offset + count,
+                     previous.begin() + offset);
+}
+
+bool CompiledModel::ResetState(RunState& state, int leaf, double* continuous,
+                               double* scratch) const {
+  const BlockSlots& slots = leaves_[leaf].slots;
+  // Through a copy: the context reads the same state the block writes.
+  std::copy_n(continuous + slots.continuous_offset, slots.continuous_size, scratch);
+  if (!state.block(leaf).CalcStateReset(state.context(leaf),
+                                        VectorRef(scratch, slots.continuous_size))) {
+    return false;
+  }
+  std::copy_n(scratch, slots.continuous_size, continuous + slots.continuous_offset);
   return true;
 }
 

@@ -87,6 +87,14 @@ class CompiledModel {
   // Updates the discrete state of the blocks with a sample hit at the state's time. Requires
   // EvaluateOutputs() at the same point. Returns whether any block was updated.
   bool UpdateDiscreteStates(RunState& state) const;
+  // The leaves that declare a reset map (Block::CalcStateReset).
+  const std::vector<int>& reset_leaves() const { return reset_leaves_; }
+  // Whether any zero crossing of `leaf` changed mode in this major step's update.
+  bool ModesChanged(const RunState& state, int leaf) const;
+  // Applies the reset map of `leaf` to its slice of `continuous`, through `scratch` (the size of
+  // the continuous state). Requires EvaluateOutputs() at the state's point. Returns whether the
+  // state jumped.
+  bool ResetState(RunState& state, int leaf, double* continuous, double* scratch) const;
   // The earliest sample hit or block time event strictly after `time`.
   double NextScheduledTime(const RunState& state, double time) const;
 
@@ -116,6 +124,7 @@ class CompiledModel {
   std::vector<int> sampled_leaves_;
   std::vector<int> crossing_leaves_;
   std::vector<int> timed_leaves_;
+  std::vector<int> reset_leaves_;
   std::vector<double> x0_;
   std::vector<double> xd0_;
   int signal_size_ = 0;

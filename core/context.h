@@ -16,6 +16,7 @@ struct EvaluationBuffers {
   const double* discrete = nullptr;
   const double* signals = nullptr;
   const double* modes = nullptr;
+  const double* previous_modes = nullptr;  // the modes before the current major step's update
 };
 
 // Where one block's inputs and states sit in those buffers, fixed at compilation.
@@ -56,6 +57,11 @@ class Context {
   // the solver integrates a smooth right-hand side within a step and the engine moves the
   // discontinuity to the located crossing.
   double mode(int index) const { return buffers_->modes[slots_->mode_offset + index]; }
+  // During CalcStateReset: the mode of zero crossing `index` before this major step's update, so
+  // that a block can tell a rising crossing (-1 to 0 or +1) from a falling one.
+  double previous_mode(int index) const {
+    return buffers_->previous_modes[slots_->mode_offset + index];
+  }
 
  private:
   const EvaluationBuffers* buffers_;

@@ -81,6 +81,7 @@ class ModelCompiler {
       if (block.discrete_state_size() > 0) model_.sampled_leaves_.push_back(index);
       if (block.num_zero_crossings() > 0) model_.crossing_leaves_.push_back(index);
       if (block.NextTimeEvent(-kNever) != kNever) model_.timed_leaves_.push_back(index);
+      if (block.has_state_reset()) model_.reset_leaves_.push_back(index);
     }
     model_.num_modes_ = modes;
   }

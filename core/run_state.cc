@@ -51,7 +51,8 @@ RunState::RunState(const CompiledModel& model)
       signals_(model.signal_size(), 0.0),
       discrete_(xd0_),
       discrete_next_(xd0_),
-      modes_(model.num_zero_crossings(), 0.0) {
+      modes_(model.num_zero_crossings(), 0.0),
+      previous_modes_(modes_) {
   for (int leaf = 0; leaf < model.num_blocks(); ++leaf) {
     blocks_.push_back(&model.block(leaf));
     contexts_.emplace_back(buffers_.get(), &model.slots(leaf));
@@ -59,6 +60,7 @@ RunState::RunState(const CompiledModel& model)
   buffers_->signals = signals_.data();
   buffers_->discrete = discrete_.data();
   buffers_->modes = modes_.data();
+  buffers_->previous_modes = previous_modes_.data();
   buffers_->continuous = x0_.data();
 }
 
@@ -69,6 +71,7 @@ RunState::~RunState() = default;
 void RunState::Reset() {
   std::copy(xd0_.begin(), xd0_.end(), discrete_.begin());
   std::fill(modes_.begin(), modes_.end(), 0.0);
+  std::fill(previous_modes_.begin(), previous_modes_.end(), 0.0);
   std::fill(signals_.begin(), signals_.end(), 0.0);
   buffers_->time = 0;
   buffers_->continuous = x0_.data();

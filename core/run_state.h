@@ -55,6 +55,8 @@ class RunState {
   std::vector<double>& discrete_next() { return discrete_next_; }
   std::vector<double>& modes() { return modes_; }
   const std::vector<double>& modes() const { return modes_; }
+  std::vector<double>& previous_modes() { return previous_modes_; }
+  const std::vector<double>& previous_modes() const { return previous_modes_; }
 
  private:
   void Install(int leaf, std::unique_ptr<Block> block, Parameters parameters);
@@ -69,6 +71,7 @@ class RunState {
   std::vector<double> discrete_;
   std::vector<double> discrete_next_;
   std::vector<double> modes_;
+  std::vector<double> previous_modes_;
   // On the heap so that the contexts' pointers to it survive moves of the run state.
   std::unique_ptr<EvaluationBuffers> buffers_ = std::make_unique<EvaluationBuffers>();
   std::vector<Context> contexts_;

@@ -1,5 +1,6 @@
 #include "core/simulator.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -59,6 +60,20 @@ Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
   scratch_ = x_;
   crossing_functions_.assign(model_.num_zero_crossings(), 0.0);
   sliding_.assign(model_.num_zero_crossings(), 0);
+  switched_.assign(model_.num_zero_crossings(), 0);
+  // A block with a reset map jumps at its crossings: a function of it that re-crosses at once
+  // is an event after an event (a bounce), not a slide. Its accumulation ends in the Zeno
+  // diagnostic instead.
+  may_slide_.assign(model_.num_zero_crossings(), 1);
+  for (int leaf : model_.reset_leaves()) {
+    const int offset = model_.slots(leaf).mode_offset;
+    std::fill_n(may_slide_.begin() + offset, model_.block(leaf).num_zero_crossings(), 0);
+  }
+  probe_state_ = x_;
+  probe_rate_ = x_;
+  probe_functions_ = crossing_functions_;
+  last_reset_.assign(model_.reset_leaves().size(), -kNever);
+  quick_resets_.assign(model_.reset_leaves().size(), 0);
   // A first reset sizes the stepper's temporaries, so that no run allocates.
   stepper_->Reset(config_.start, x_);
 }
@@ -83,8 +98,10 @@ void Simulator::Start() {
   std::copy(run_.continuous_initial_state().begin(), run_.continuous_initial_state().end(),
             x_.begin());
   std::fill(sliding_.begin(), sliding_.end(), 0);
+  std::fill(last_reset_.begin(), last_reset_.end(), -kNever);
+  std::fill(quick_resets_.begin(), quick_resets_.end(), 0);
   time_ = config_.start;
-  SettleAt(time_);
+  SettleAt(time_, true);
   CheckFinite();
   Record(time_);
   next_output_ = 1;
@@ -105,37 +122,117 @@ void Simulator::Evaluate(double time, const std::vector<double>& state) {
 
 // Step 4 of the loop: at a major step's time, outputs with the held discrete states and modes,
 // then the discrete updates of blocks with a sample hit, then new modes from the zero-crossing
-// functions, each followed by outputs again if it changed anything. Returns whether the
-// right-hand side changed (the stepper must then restart).
-bool Simulator::SettleAt(double time) {
+// functions, then the reset maps of blocks whose modes changed, each followed by outputs again if
+// it changed anything. Returns whether the right-hand side or the state changed (the stepper must
+// then restart). At the start of a run (`initial`) the first modes are no events: nothing resets
+// and nothing counts as switched.
+bool Simulator::SettleAt(double time, bool initial) {
   Evaluate(time, x_);
   bool changed = model_.UpdateDiscreteStates(run_);
   if (changed) model_.EvaluateOutputs(run_);
-  if (model_.num_zero_crossings() > 0) {
-    model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
-    bool modes_changed = false;
-    std::vector<double>& modes = run_.modes();
-    for (size_t i = 0; i < modes.size(); ++i) {
-      // A function that re-crossed at once after its last switch is sliding along its surface:
-      // neither side holds, so it takes the middle value (sgn 0) until a step ends uncut.
-      const double mode = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
-      if (mode != modes[i]) {
-        modes[i] = mode;
-        modes_changed = true;
-      }
-    }
-    if (modes_changed) model_.EvaluateOutputs(run_);
-    changed = changed || modes_changed;
+  reset_ = false;
+  if (model_.num_zero_crossings() == 0) return changed;
+  std::vector<double>& modes = run_.modes();
+  run_.previous_modes() = modes;
+  UpdateModes(time, false);
+  if (initial) run_.previous_modes() = modes;
+  if (!model_.reset_leaves().empty() && run_.modes() != run_.previous_modes()) {
+    reset_ = ResetStates(time);
+    // The jump moves the functions that read the state: their modes follow at once.
+    if (reset_) UpdateModes(time, true);
   }
-  return changed;
+  bool modes_changed = false;
+  for (size_t i = 0; i < modes.size(); ++i) {
+    switched_[i] = modes[i] != run_.previous_modes()[i];
+    modes_changed = modes_changed || switched_[i];
+  }
+  return changed || modes_changed || reset_;
 }
 
-// With the functions evaluated at a point of the current step: has any of them reached the side
-// opposite its held mode?
-bool Simulator::AnyCrossed() const {
-  const std::vector<double>& modes = run_.modes();
+// The modes at (time, x_): the side each function is on; at an exact zero, the side it is
+// heading to; 0 while it slides. Right after a reset (`after_reset`), every function takes the
+// side it is on ten tolerances later: a reset leaves the functions that read the state within a
+// located bracket of their surface (a ball an event tolerance below the floor, rising), and a
+// function about to cross back must count as across, or its next crossing, out and back within
+// one step, would go unseen. Leaves the outputs evaluated there with the new modes.
+void Simulator::UpdateModes(double time, bool after_reset) {
+  model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
+  std::vector<double>& modes = run_.modes();
+  bool at_zero = false;
   for (size_t i = 0; i < modes.size(); ++i) {
-    if (modes[i] != 0 && Sgn(crossing_functions_[i]) == -modes[i]) return true;
+    modes[i] = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
+    at_zero = at_zero || (!sliding_[i] && crossing_functions_[i] == 0);
+  }
+  if (after_reset) {
+    ProbeDirections(time, 10 * config_.event_tolerance, true);
+  } else if (at_zero) {
+    ProbeDirections(time, config_.event_tolerance, false);
+  }
+  Evaluate(time, x_);
+}
+
+// A function exactly at zero (a threshold on the step grid, a Step at its switch time) takes the
+// sign it has `delta` later, reached by one Euler step with its mode at 0: the side it moves to,
+// decided by what it does after this instant, not by where the step boundary fell. A function
+// that stays at zero keeps mode 0, and leaving zero is then a crossing (Crossed). With `every`,
+// all functions that are not sliding take their sign at time + delta.
+void Simulator::ProbeDirections(double time, double delta, bool every) {
+  Evaluate(time, x_);
+  model_.EvaluateDerivatives(run_, probe_rate_.data());
+  for (size_t k = 0; k < x_.size(); ++k) probe_state_[k] = x_[k] + delta * probe_rate_[k];
+  Evaluate(time + delta, probe_state_);
+  model_.EvaluateZeroCrossings(run_, probe_functions_.data());
+  std::vector<double>& modes = run_.modes();
+  for (size_t i = 0; i < modes.size(); ++i) {
+    if (!sliding_[i] && (every || crossing_functions_[i] == 0)) {
+      modes[i] = Sgn(probe_functions_[i]);
+    }
+  }
+}
+
+// The reset maps of the blocks whose modes changed at `time`, applied to x_. Ends the run with a
+// diagnostic when one block resets again and again with ever shorter gaps (Zeno behaviour: a
+// ball bouncing ever faster), which would otherwise advance time by less and less.
+bool Simulator::ResetStates(double time) {
+  // Gaps shorter than this, kZenoResets times in a row, are taken for an accumulation of events:
+  // long before the gaps reach the tolerance itself, where the located brackets no longer tell
+  // one event from the next.
+  constexpr double kZenoGapInTolerances = 1000;
+  const double zeno_gap = kZenoGapInTolerances * config_.event_tolerance;
+  constexpr int kZenoResets = 10;
+  const std::vector<int>& leaves = model_.reset_leaves();
+  bool any = false;
+  for (size_t k = 0; k < leaves.size(); ++k) {
+    if (!model_.ModesChanged(run_, leaves[k])) continue;
+    if (!model_.ResetState(run_, leaves[k], x_.data(), scratch_.data())) continue;
+    any = true;
+    quick_resets_[k] = time - last_reset_[k] < zeno_gap ? quick_resets_[k] + 1 : 0;
+    last_reset_[k] = time;
+    if (quick_resets_[k] >= kZenoResets) {
+      throw SimulationError(
+          "Zeno behaviour: block '" + model_.block_name(leaves[k]) + "' reset its state " +
+              std::to_string(kZenoResets + 1) + " times in a row, each within " +
+              FormatNumber(kZenoGapInTolerances) + " event tolerances of the last, at t = " +
+              FormatNumber(time) + "; its events accumulate and the run cannot pass them",
+          time);
+    }
+  }
+  return any;
+}
+
+// With the functions evaluated at a point of the current step: has function i left the side of
+// its held mode? A function held at mode 0 off a slide was exactly at zero and heading nowhere:
+// any side it reaches is a crossing.
+bool Simulator::Crossed(size_t i) const {
+  if (sliding_[i]) return false;
+  const double mode = run_.modes()[i];
+  const double side = Sgn(crossing_functions_[i]);
+  return mode == 0 ? side != 0 : side == -mode;
+}
+
+bool Simulator::AnyCrossed() const {
+  for (size_t i = 0; i < crossing_functions_.size(); ++i) {
+    if (Crossed(i)) return true;
   }
   return false;
 }
@@ -155,10 +252,12 @@ double Simulator::LocateCrossing(double from, double to) {
   stepper_->StateAt(after, x_);
   Evaluate(after, x_);
   model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
-  if (after - from <= 2 * config_.event_tolerance) {
-    const std::vector<double>& modes = run_.modes();
-    for (size_t i = 0; i < modes.size(); ++i) {
-      if (modes[i] != 0 && Sgn(crossing_functions_[i]) == -modes[i]) sliding_[i] = 1;
+  // A function that switched at the step's start and is back across at once is sliding along
+  // its surface: with either mode it heads for the other side. A state reset at the start
+  // explains an immediate return (a bounce), so it does not count.
+  if (after - from <= 2 * config_.event_tolerance && !reset_) {
+    for (size_t i = 0; i < crossing_functions_.size(); ++i) {
+      if (may_slide_[i] && switched_[i] && Crossed(i)) sliding_[i] = 1;
     }
   }
   return after;
@@ -256,7 +355,7 @@ RunStats Simulator::Run() {
       std::fill(sliding_.begin(), sliding_.end(), 0);
     }
     time_ = to;
-    restart = SettleAt(time_) || restart;
+    restart = SettleAt(time_, false) || restart;
     CheckFinite();
     if (restart) stepper_->Reset(time_, x_);
     ++stats_.steps;

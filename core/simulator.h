@@ -3,10 +3,11 @@
 // sample hits, block time events and located zero crossings, and records the requested signals.
 // docs/engine.md gives the loop as pseudocode; in short, each major step:
 //   1. integrate from t towards min(stop, next sample hit, next time event) with modes held;
-//   2. if a zero-crossing function changed sign against its mode, locate the crossing to
+//   2. if a zero-crossing function left the side of its mode, locate the crossing to
 //      event_tolerance on the step's interpolant and cut the step there;
 //   3. log output-grid points inside the step from the interpolant;
-//   4. at the new t: outputs, discrete updates of blocks with a hit, new modes, outputs again,
+//   4. at the new t: outputs, discrete updates of blocks with a hit, new modes (a function at an
+//      exact zero takes the side it is heading to), the blocks' reset maps, outputs again,
 //      check every state and signal is finite, log the major step.
 
 #include <functional>
@@ -65,7 +66,11 @@ class Simulator {
   void Start();
   void Evaluate(double time, const std::vector<double>& state);
   static void EvaluateRightHandSide(void* simulator, const double* x, double* dxdt, double t);
-  bool SettleAt(double time);
+  bool SettleAt(double time, bool initial);
+  void UpdateModes(double time, bool after_reset);
+  void ProbeDirections(double time, double delta, bool every);
+  bool ResetStates(double time);
+  bool Crossed(size_t function) const;
   bool AnyCrossed() const;
   double LocateCrossing(double from, double to);
   void RecordGridPointsBefore(double time);
@@ -83,7 +88,17 @@ class Simulator {
   std::vector<double> x_;  // the continuous state at time_
   std::vector<double> scratch_;
   std::vector<double> crossing_functions_;
-  std::vector<char> sliding_;
+  std::vector<char> sliding_;    // per function: neither side holds; mode 0 until a step ends uncut
+  std::vector<char> switched_;   // per function: its mode changed at time_
+  std::vector<char> may_slide_;  // per function: not a function of a block with a reset map
+  bool reset_ = false;           // a block's state jumped at time_
+  // The direction probe at an exact zero (ProbeDirections).
+  std::vector<double> probe_state_;
+  std::vector<double> probe_rate_;
+  std::vector<double> probe_functions_;
+  // Per reset leaf: its last reset and how many resets in a row came within kZenoGap of the last.
+  std::vector<double> last_reset_;
+  std::vector<int> quick_resets_;
   double time_ = 0;
   long next_output_ = 0;  // index of the next output-grid point
   std::function<void(double)> progress_;

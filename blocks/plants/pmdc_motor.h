@@ -13,9 +13,9 @@
 // Friction. sgn(w) switches where the speed crosses zero, so it is a zero crossing, g = w, and
 // the friction term uses the crossing's mode (held over a major step) rather than the live sign
 // of w: the solver integrates a smooth right-hand side and the switch happens exactly at the
-// located crossing. With the mode at 0 (w exactly 0 at the start of a step) the friction is 0,
-// as sgn(0) = 0 in the paper; there is no stiction model. With Fc = 0 the block declares no
-// crossing.
+// located crossing. With the mode at 0 (w exactly 0 and staying there, or sliding: see
+// docs/engine.md) the friction is 0, as sgn(0) = 0 in the paper; there is no stiction model.
+// With Fc = 0 the block declares no crossing.
 //
 // Generalized disturbance. For a second-order ESO on y with input gain b0, the plant is
 // y'' = x3 + b0 v, and x3 is everything in y'' except b0 v (the paper's x3 = L(t), Section 3).
