@@ -24,7 +24,7 @@ constexpr NumericSetting kSettings[] = {
     {"step", &SimulatorConfig::step, Range::kPositive},
     {"rtol", &SimulatorConfig::rtol, Range::kPositive},
     {"atol", &SimulatorConfig::atol, Range::kPositive},
-    {"max-step", &SimulatorConfig::max_step, Range::kNonNegative},        // 0: no limit
+    {"max-step", &SimulatorConfig::max_step, Range::kNonNegative},        // 0: (stop - start) / 50
     {"output-step", &SimulatorConfig::output_step, Range::kNonNegative},  // 0: every step
     {"event-tolerance", &SimulatorConfig::event_tolerance, Range::kPositive},
 };
