@@ -205,7 +205,10 @@ class DocReader {
   }
 
   void CheckJson(const DocBlock& block) {
-    if (block.marker.kind == MarkerKind::kFragment) return;
+    // An excerpt leaves lines out; its file is checked by the command that wrote it.
+    if (block.marker.kind == MarkerKind::kFragment || block.marker.kind == MarkerKind::kExcerptOf) {
+      return;
+    }
     EXPECT_TRUE(nlohmann::json::accept(block.text)) << Where(block) << ": not valid JSON";
   }
 
