@@ -179,6 +179,16 @@ bool CompiledModel::UpdateDiscreteStates(RunState& state) const {
   return true;
 }
 
+int CompiledModel::FirstNonFiniteOutput(const RunState& state) const {
+  const std::vector<double>& signals = state.signals();
+  for (const OutputStep& step : order_) {
+    for (int k = step.offset; k < step.offset + step.width; ++k) {
+      if (!std::isfinite(signals[k])) return k;
+    }
+  }
+  return -1;
+}
+
 bool CompiledModel::ModesChanged(const RunState& state, int leaf) const {
   const int offset = leaves_[leaf].slots.mode_offset;
   const int count = state.block(leaf).num_zero_crossings();

@@ -87,6 +87,9 @@ class CompiledModel {
   // Updates the discrete state of the blocks with a sample hit at the state's time. Requires
   // EvaluateOutputs() at the same point. Returns whether any block was updated.
   bool UpdateDiscreteStates(RunState& state) const;
+  // The offset of the first non-finite signal in execution order, or -1: the output that made
+  // a NaN or an infinity from finite inputs.
+  int FirstNonFiniteOutput(const RunState& state) const;
   // The leaves that declare a reset map (Block::CalcStateReset).
   const std::vector<int>& reset_leaves() const { return reset_leaves_; }
   // Whether any zero crossing of `leaf` changed mode in this major step's update.

@@ -88,6 +88,13 @@ void Simulator::EvaluateRightHandSide(void* simulator, const double* x, double* 
   self.model_.EvaluateOutputs(self.run_);
   self.model_.EvaluateDerivatives(self.run_, dxdt);
   ++self.stats_.derivative_evaluations;
+  // One sum tells whether any derivative is non-finite; only then are the outputs searched.
+  double sum = 0;
+  for (size_t k = 0; k < self.x_.size(); ++k) sum += dxdt[k];
+  if (!std::isfinite(sum) && self.non_finite_signal_ < 0) {
+    self.non_finite_signal_ = self.model_.FirstNonFiniteOutput(self.run_);
+    self.non_finite_time_ = t;
+  }
 }
 
 // The first point of a run: the initial state at config.start, settled, checked and logged.
@@ -100,6 +107,7 @@ void Simulator::Start() {
   std::fill(sliding_.begin(), sliding_.end(), 0);
   std::fill(last_reset_.begin(), last_reset_.end(), -kNever);
   std::fill(quick_resets_.begin(), quick_resets_.end(), 0);
+  non_finite_signal_ = -1;
   time_ = config_.start;
   SettleAt(time_, true);
   CheckFinite();
@@ -282,22 +290,26 @@ void Simulator::Record(double time) {
   log_.Append(time, log_row_.data());
 }
 
-void Simulator::CheckFinite() const {
-  for (size_t i = 0; i < x_.size(); ++i) {
-    if (!std::isfinite(x_[i])) {
-      throw SimulationError(model_.DescribeContinuousState(static_cast<int>(i)) + " is " +
-                                FormatNumber(x_[i]) + " at t = " + FormatNumber(time_),
-                            time_);
-    }
-  }
+void Simulator::CheckFinite() {
   const std::vector<double>& signals = run_.signals();
-  for (size_t i = 0; i < signals.size(); ++i) {
-    if (!std::isfinite(signals[i])) {
-      throw SimulationError(model_.DescribeSignal(static_cast<int>(i)) + " is " +
-                                FormatNumber(signals[i]) + " at t = " + FormatNumber(time_),
-                            time_);
+  for (size_t i = 0; i < x_.size(); ++i) {
+    if (std::isfinite(x_[i])) continue;
+    std::string message = model_.DescribeContinuousState(static_cast<int>(i)) + " is " +
+                          FormatNumber(x_[i]) + " at t = " + FormatNumber(time_);
+    if (non_finite_signal_ >= 0) {
+      message = model_.DescribeSignal(non_finite_signal_) +
+                " became non-finite at t = " + FormatNumber(non_finite_time_) +
+                ", inside the step to t = " + FormatNumber(time_) + "; it made " + message;
     }
+    throw SimulationError(message, time_);
   }
+  if (const int signal = model_.FirstNonFiniteOutput(run_); signal >= 0) {
+    throw SimulationError(model_.DescribeSignal(signal) + " is " + FormatNumber(signals[signal]) +
+                              " at t = " + FormatNumber(time_),
+                          time_);
+  }
+  // A trial point the solver threw away does not count.
+  non_finite_signal_ = -1;
 }
 
 void Simulator::ReportUnderflow(double time, double step) {
@@ -371,6 +383,8 @@ RunStats Simulator::Run() {
       next_progress = time_ + progress_interval;
     }
   }
+  // The run's last value is logged even when the output grid does not divide the run.
+  if (log_.times().back() != time_) Record(time_);
   stats_.rejected_steps = stepper_->rejected_steps() - rejected_before_;
   stats_.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

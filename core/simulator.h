@@ -75,7 +75,7 @@ class Simulator {
   double LocateCrossing(double from, double to);
   void RecordGridPointsBefore(double time);
   void Record(double time);
-  void CheckFinite() const;
+  void CheckFinite();
   [[noreturn]] void ReportUnderflow(double time, double step);
 
   const CompiledModel& model_;
@@ -104,6 +104,11 @@ class Simulator {
   std::function<void(double)> progress_;
   RunStats stats_;
   long rejected_before_ = 0;  // the stepper's count when this run started
+  // The first non-finite output seen in a derivative evaluation since the last major step, and
+  // when: a NaN made at a stage inside a step shows at the step's end only in the states it
+  // reached, and the error should name the block that made it.
+  int non_finite_signal_ = -1;
+  double non_finite_time_ = 0;
 };
 
 }  // namespace blocksim

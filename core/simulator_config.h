@@ -12,11 +12,11 @@ struct SimulatorConfig {
   std::string solver = "rk4";
   double start = 0;
   double stop = 10;
-  double step = 1e-4;      // fixed solvers: the step; adaptive solvers: the first trial step
-  double rtol = 1e-6;      // adaptive solvers
-  double atol = 1e-8;      // adaptive solvers
-  double max_step = 0;     // adaptive solvers; 0: (stop - start) / 50, as Simulink's 'auto'
-  double output_step = 0;  // log on this grid; 0 logs every major step
+  double step = 1e-4;   // fixed solvers: the step; adaptive solvers: the first trial step
+  double rtol = 1e-6;   // adaptive solvers
+  double atol = 1e-8;   // adaptive solvers
+  double max_step = 0;  // adaptive solvers; 0: (stop - start) / 50, as Simulink's 'auto'; inf: none
+  double output_step = 0;          // log on this grid; 0 logs every major step
   double event_tolerance = 1e-10;  // zero crossings are located to this width in time [s]
 };
 

@@ -4,8 +4,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <numbers>
+#include <utility>
 
 #include "core/base/join_names.h"
 #include "core/base/numbers.h"
@@ -49,6 +53,59 @@ bool SeparatesElements(std::string_view text, size_t begin, size_t end) {
 
 std::string Quote(std::string_view text) { return "'" + std::string(text) + "'"; }
 
+// The constants of the expression language beyond muParser's own. muParser's _pi and _e are
+// written to 13 digits (3.141592653589), so they are replaced by the exact doubles; inf makes a
+// one-sided limit writable (lower="-inf").
+const std::pair<const char*, double> kConstants[] = {
+    {"_pi", std::numbers::pi},
+    {"pi", std::numbers::pi},
+    {"_e", std::numbers::e},
+    {"inf", std::numeric_limits<double>::infinity()},
+};
+
+void DefineConstants(mu::Parser& parser) {
+  for (const auto& [name, value] : kConstants) parser.DefineConst(name, value);
+}
+
+// The names and the number literals of an expression, in order.
+std::vector<std::string_view> Tokens(std::string_view text) {
+  std::vector<std::string_view> tokens;
+  size_t i = 0;
+  while (i < text.size()) {
+    if (!IsNameChar(text[i]) && text[i] != '.') {
+      ++i;
+      continue;
+    }
+    size_t end = i;
+    while (end < text.size() && (IsNameChar(text[end]) || text[end] == '.')) ++end;
+    // An exponent's sign belongs to the literal: 1e-400.
+    if (std::isdigit(static_cast<unsigned char>(text[i])) && end < text.size() &&
+        (text[end] == '-' || text[end] == '+') && (text[end - 1] == 'e' || text[end - 1] == 'E')) {
+      for (++end; end < text.size() && std::isdigit(static_cast<unsigned char>(text[end]));) ++end;
+    }
+    tokens.push_back(text.substr(i, end - i));
+    i = end;
+  }
+  return tokens;
+}
+
+// A number literal beyond the range of a double (1e400), if the expression has one.
+std::optional<std::string_view> OverflowingLiteral(std::string_view text) {
+  for (std::string_view token : Tokens(text)) {
+    if (!std::isdigit(static_cast<unsigned char>(token[0])) && token[0] != '.') continue;
+    // Read wider than a double: a literal past its range is then a large finite value.
+    long double value = 0;
+    const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
+    if (result.ec == std::errc{} && value > std::numeric_limits<double>::max()) return token;
+  }
+  return std::nullopt;
+}
+
+bool NamesInfinity(std::string_view text) {
+  const std::vector<std::string_view> tokens = Tokens(text);
+  return std::find(tokens.begin(), tokens.end(), "inf") != tokens.end();
+}
+
 }  // namespace
 
 void Scope::Define(const std::string& name, double value) { values_.emplace_back(name, value); }
@@ -64,7 +121,8 @@ std::optional<std::string> CheckParameterName(const std::string& name) {
     return "parameter name " + Quote(name) +
            " must be letters, digits and '_', not starting with a digit";
   }
-  const mu::Parser parser;
+  mu::Parser parser;
+  DefineConstants(parser);
   if (parser.GetFunDef().count(name) || parser.GetConst().count(name)) {
     return "parameter name " + Quote(name) +
            " is taken by a function or constant of the expression language";
@@ -120,9 +178,14 @@ double EvaluateNumber(const std::string& text, const Scope& scope, const Origin&
   if (const std::optional<double> number = ParseNumber(text); number && std::isfinite(*number)) {
     return *number;
   }
+  if (const std::optional<std::string_view> literal = OverflowingLiteral(text)) {
+    throw Error(origin, what + ": the number " + Quote(*literal) +
+                            " overflows: doubles end at 1.8e308 (write inf for an infinite value)");
+  }
   double value = 0;
   try {
     mu::Parser parser;
+    DefineConstants(parser);
     for (const auto& [name, number] : scope.values()) parser.DefineConst(name, number);
     parser.SetExpr(text);
     value = parser.Eval();
@@ -139,6 +202,8 @@ double EvaluateNumber(const std::string& text, const Scope& scope, const Origin&
     }
     throw Error(origin, what + ": cannot evaluate " + Quote(text) + ": " + message);
   }
+  // An infinity the expression asks for (lower="-inf") is the parameter's rules' business.
+  if (std::isinf(value) && NamesInfinity(text)) return value;
   if (!std::isfinite(value)) {
     throw Error(origin, what + ": " + Quote(text) + " is not finite (" + FormatNumber(value) + ")");
   }

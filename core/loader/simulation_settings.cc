@@ -1,6 +1,7 @@
 #include "core/loader/simulation_settings.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string_view>
 
 #include "core/base/join_names.h"
@@ -24,7 +25,7 @@ constexpr NumericSetting kSettings[] = {
     {"step", &SimulatorConfig::step, Range::kPositive},
     {"rtol", &SimulatorConfig::rtol, Range::kPositive},
     {"atol", &SimulatorConfig::atol, Range::kPositive},
-    {"max-step", &SimulatorConfig::max_step, Range::kNonNegative},        // 0: no limit
+    {"max-step", &SimulatorConfig::max_step, Range::kNonNegative},        // 0: auto, inf: no limit
     {"output-step", &SimulatorConfig::output_step, Range::kNonNegative},  // 0: every step
     {"event-tolerance", &SimulatorConfig::event_tolerance, Range::kPositive},
 };
@@ -51,6 +52,11 @@ SimulatorConfig ReadSimulation(const SimulationSpec& spec, const Scope& scope) {
         *std::find_if(std::begin(kSettings), std::end(kSettings),
                       [&](const NumericSetting& s) { return s.attribute == setting.name; });
     const double value = EvaluateNumber(setting.text, scope, spec.origin, Describe(rule.attribute));
+    // Only a step limit may be infinite (no limit); an infinite time or tolerance is a mistake.
+    if (std::isinf(value) && rule.member != &SimulatorConfig::max_step) {
+      throw Error(spec.origin,
+                  Describe(rule.attribute) + " must be finite, got " + FormatNumber(value));
+    }
     if ((rule.range == Range::kPositive && value <= 0) ||
         (rule.range == Range::kNonNegative && value < 0)) {
       throw Error(spec.origin, Describe(rule.attribute) + " must be " +

@@ -61,6 +61,34 @@ TEST(SimulationErrors, InfiniteOutputNamesBlockPortAndTime) {
   EXPECT_EQ(simulator.log().rows(), 5u);
 }
 
+TEST(SimulationErrors, NanMadeInsideAStepNamesTheBlockThatMadeIt) {
+  // x' = d / d with d = t - 0.05: 0/0 only at t = 0.05, the midpoint stage of rk4's first step
+  // of 0.1, so the NaN reaches x by t = 0.1 while every major step sees finite outputs.
+  Diagram d("nan");
+  AddBlock(d, "clock", "Clock");
+  AddBlock(d, "c", "Constant", {{"value", 0.05}});
+  AddBlock(d, "d", "Sum", {{"signs", std::string("+-")}});
+  AddBlock(d, "ratio", "Product", {{"ops", std::string("*/")}});
+  AddBlock(d, "x", "Integrator");
+  d.Connect("clock.y", "d.u1");
+  d.Connect("c.y", "d.u2");
+  d.Connect("d.y", "ratio.u1");
+  d.Connect("d.y", "ratio.u2");
+  d.Connect("ratio.y", "x.u");
+  CompiledModel model = CompiledModel::Compile(std::move(d));
+  Simulator simulator(model, SimulatorConfig{.solver = "rk4", .stop = 1.0, .step = 0.1}, {});
+  try {
+    simulator.Run();
+    FAIL() << "expected a simulation error";
+  } catch (const SimulationError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("block 'ratio' output 'y' became non-finite at t = 0.05"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("block 'x' state"), std::string::npos) << message;
+  }
+}
+
 TEST(SimulationErrors, StepSizeUnderflowNamesTheFastestState) {
   Diagram d("blowup");
   d.Add<Blowup>("runaway");
@@ -88,6 +116,9 @@ TEST(SimulationErrors, BadSettingsAreRejectedBeforeTheRun) {
   CompiledModel model = CompiledModel::Compile(std::move(d));
   EXPECT_THROW(Simulator(model, SimulatorConfig{.stop = -1}, {}), Error);
   EXPECT_THROW(Simulator(model, SimulatorConfig{.step = 0}, {}), Error);
+  // max-step 0 means (stop - start) / 50, as docs/diagram-format.md says.
+  EXPECT_DOUBLE_EQ(
+      Simulator(model, SimulatorConfig{.stop = 5, .max_step = 0}, {}).config().max_step, 0.1);
   try {
     Simulator(model, SimulatorConfig{}, {{"x.nothing", -1, ""}});
     FAIL() << "expected an error";

@@ -83,6 +83,17 @@ TEST_P(EverySolver, OscillatorMatchesCosAndSin) {
   EXPECT_NEAR(FinalValue(result.log, "v"), -std::sin(stop), 4 * c.bound);
 }
 
+TEST_P(EverySolver, AnOutputGridThatDoesNotDivideTheRunEndsAtStop) {
+  // Grid 0, 0.3, ..., 1.8, then stop = 2 itself: x = exp(-2) there.
+  auto config = Config(GetParam().solver, 2.0, GetParam().step);
+  config.output_step = 0.3;
+  const auto result = RunDiagram(Decay(), config, {{"x.y", -1, "x"}});
+  ASSERT_EQ(result.log.rows(), 8u);
+  EXPECT_DOUBLE_EQ(result.log.times()[6], 1.8);
+  EXPECT_EQ(result.log.times().back(), 2.0);
+  EXPECT_NEAR(FinalValue(result.log, "x"), std::exp(-2.0), 4 * GetParam().bound);
+}
+
 TEST_P(EverySolver, LagStepResponseMatchesExponential) {
   const SolverCase& c = GetParam();
   const double tau = 0.25;

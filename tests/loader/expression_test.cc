@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "tests/loader/loader_test_util.h"
 
@@ -30,6 +31,24 @@ TEST(ExpressionTest, EvaluatesOverTheScope) {
   EXPECT_DOUBLE_EQ(Eval("Kt/(L*J*N)"), 1.1882 / (0.82 * 0.2752 * 3));
   EXPECT_EQ(Eval("min(omega0, 2)"), 2);
   EXPECT_DOUBLE_EQ(Eval("sqrt(omega0)"), std::sqrt(35.0));
+}
+
+TEST(ExpressionTest, ConstantsAreTheExactDoubles) {
+  // M_PI and M_E are the doubles nearest pi and e; muParser's own _pi is 3.141592653589.
+  EXPECT_EQ(Eval("_pi"), M_PI);
+  EXPECT_EQ(Eval("pi"), M_PI);
+  EXPECT_EQ(Eval("2*_pi"), 2 * M_PI);
+  EXPECT_EQ(Eval("_e"), M_E);
+}
+
+TEST(ExpressionTest, InfinityIsAConstantAndOverflowIsNamed) {
+  EXPECT_EQ(Eval("inf"), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(Eval("-inf"), -std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(FailsAt([] { Eval("1e400"); }, "f:1:1",
+                      {"x: the number '1e400' overflows: doubles end at 1.8e308"}));
+  EXPECT_TRUE(FailsAt([] { Eval("-2.5e+309 * N"); }, "f:1:1", {"the number '2.5e+309' overflows"}));
+  EXPECT_TRUE(FailsAt([] { Eval("inf - inf"); }, "f:1:1", {"'inf - inf' is not finite"}));
+  EXPECT_EQ(Eval("1e-400"), 0);  // underflow is a zero, as in any double arithmetic
 }
 
 TEST(ExpressionTest, PlainNumbersAreExact) {
@@ -100,6 +119,8 @@ TEST(ExpressionTest, ParameterNamesMustBeIdentifiersFreeForUse) {
   EXPECT_TRUE(CheckParameterName(""));
   EXPECT_TRUE(CheckParameterName("sin"));  // a function of the expression language
   EXPECT_TRUE(CheckParameterName("_pi"));  // one of its constants
+  EXPECT_TRUE(CheckParameterName("pi"));   // and of blocksim's
+  EXPECT_TRUE(CheckParameterName("inf"));
 }
 
 }  // namespace

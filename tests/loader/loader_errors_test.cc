@@ -297,6 +297,10 @@ TEST_F(LoaderErrorTest, SimulationSettingsOutOfRange) {
                           {"attribute 'step' of <simulation> must be positive, got -0.001"}));
   EXPECT_TRUE(LoadFailsAt("<diagram>\n  <simulation start=\"2\" stop=\"1\"/>\n</diagram>", "2:3",
                           {"<simulation> stop (1) must be after start (2)"}));
+  EXPECT_TRUE(LoadFailsAt("<diagram>\n  <simulation stop=\"inf\"/>\n</diagram>", "2:3",
+                          {"attribute 'stop' of <simulation> must be finite, got inf"}));
+  EXPECT_TRUE(LoadFailsAt("<diagram>\n  <simulation stop=\"1e400\"/>\n</diagram>", "2:3",
+                          {"attribute 'stop' of <simulation>: the number '1e400' overflows"}));
   EXPECT_TRUE(LoadFailsAt("<diagram>\n  <simulation stop=\"T\"/>\n</diagram>", "2:3",
                           {"attribute 'stop' of <simulation>: undefined name 'T'"}));
   EXPECT_TRUE(LoadFailsAt("<diagram>\n  <simulation seed=\"-1\"/>\n</diagram>", "2:3",
