@@ -167,16 +167,20 @@ void Simulator::UpdateModes(double time, bool after_reset) {
   model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
   std::vector<double>& modes = run_.modes();
   bool at_zero = false;
+  bool changed = false;
   for (size_t i = 0; i < modes.size(); ++i) {
-    modes[i] = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
+    const double mode = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
+    changed = changed || mode != modes[i];
+    modes[i] = mode;
     at_zero = at_zero || (!sliding_[i] && crossing_functions_[i] == 0);
   }
+  // A probe evaluates elsewhere, so the outputs at (time, x_) are due again after it.
   if (after_reset) {
     ProbeDirections(time, 10 * config_.event_tolerance, true);
   } else if (at_zero) {
     ProbeDirections(time, config_.event_tolerance, false);
   }
-  Evaluate(time, x_);
+  if (changed || after_reset || at_zero) Evaluate(time, x_);
 }
 
 // A function exactly at zero (a threshold on the step grid, a Step at its switch time) takes the

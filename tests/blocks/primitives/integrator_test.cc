@@ -52,5 +52,33 @@ TEST(Integrator, RejectsBadInitialValuesAndWidths) {
                        "must be finite in every element, got [nan]");
 }
 
+TEST(Integrator, RejectsBadResetsAndLimits) {
+  using S = IntegratorSettings;
+  ExpectParameterError([] { Integrator(S{.reset = "up"}); }, "reset", "must be one of");
+  ExpectParameterError([] { Integrator(S{.reset_value = "input"}); }, "reset_value",
+                       "needs a reset direction");
+  ExpectParameterError([] { Integrator(S{.lower = 1, .upper = 1}); }, "lower",
+                       "must be below upper, got lower = 1 and upper = 1");
+  ExpectParameterError([] { Integrator(S{.x0 = {2}, .upper = 1}); }, "x0",
+                       "must lie within [lower, upper] = [-inf, 1]");
+}
+
+TEST(Integrator, ResetAndLimitsDeclareTheirPortsAndCrossings) {
+  const Integrator plain(IntegratorSettings{});
+  EXPECT_EQ(plain.num_zero_crossings(), 0);
+  EXPECT_FALSE(plain.has_state_reset());
+  // Per element x - upper, x - lower and u, then the trigger.
+  const Integrator both(IntegratorSettings{
+      .width = 2, .reset = "either", .reset_value = "input", .lower = -1, .upper = 1});
+  EXPECT_EQ(both.num_inputs(), 3);
+  EXPECT_EQ(both.input_port(1).name, "reset");
+  EXPECT_EQ(both.input_port(2).name, "xr");
+  EXPECT_EQ(both.input_port(2).width, 2);
+  EXPECT_EQ(both.num_zero_crossings(), 7);
+  EXPECT_TRUE(both.has_state_reset());
+  // The reset inputs are read at events only: no feedthrough, so y may feed xr.
+  EXPECT_FALSE(both.output_port(0).feedthrough.DependsOn(2));
+}
+
 }  // namespace
 }  // namespace blocksim
