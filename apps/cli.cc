@@ -106,6 +106,8 @@ CLI::App* AddRun(CLI::App& app, Commands& c) {
   run->add_option("--seed", c.seed, "Replace the diagram's random seed")
       ->type_name("N")
       ->check(kSeed);
+  run->add_flag("--no-figures", c.run.no_figures,
+                "Draw no figures (the graphics libraries are then never loaded)");
   run->add_flag("-q,--quiet", c.run.quiet, "Print nothing but errors");
   return run;
 }

@@ -47,7 +47,8 @@ RunOutcome Simulate(Simulator& simulator, const std::string& file, const std::st
   return outcome;
 }
 
-// A failed run draws no figures; figures of an earlier run would contradict its metrics.json.
+// A failed run, or one asked for no figures, draws none; figures of an earlier run would
+// contradict its signals.csv and metrics.json.
 void RemoveFigures(const std::vector<FigureSpec>& figures, const fs::path& dir) {
   for (const FigureSpec& figure : figures) {
     std::error_code ignored;
@@ -55,12 +56,13 @@ void RemoveFigures(const std::vector<FigureSpec>& figures, const fs::path& dir) 
   }
 }
 
-void WriteOutputs(const PreparedDiagram& prepared, const RunOutcome& outcome, const fs::path& dir) {
+void WriteOutputs(const PreparedDiagram& prepared, const RunOutcome& outcome, bool figures,
+                  const fs::path& dir) {
   const Simulator& simulator = prepared.simulator();
   simulator.log().WriteCsv((dir / "signals.csv").string());
   WriteMetrics(MetricsJson(prepared.loaded(), prepared.model(), simulator, outcome),
                (dir / "metrics.json").string());
-  if (!outcome.error.empty()) {
+  if (!outcome.error.empty() || !figures) {
     RemoveFigures(prepared.loaded().figures, dir);
     return;
   }
@@ -93,7 +95,7 @@ bool RunFile(const std::string& file, const RunOptions& options, const BlockRegi
     CreateOutputDirectory(dir);
     const RunOutcome outcome =
         Simulate(prepared.simulator(), file, name, options.progress && !options.quiet, err);
-    WriteOutputs(prepared, outcome, dir);
+    WriteOutputs(prepared, outcome, !options.no_figures, dir);
     if (!outcome.error.empty()) {
       err << outcome.error << '\n';
       return false;

@@ -20,9 +20,10 @@ struct RunOptions {
   std::string study;
   int study_index = 0;
   std::string output_dir = "out";
-  LoadOptions load;       // --set, --seed, --solver, --stop, --step
-  bool quiet = false;     // print nothing but errors
-  bool progress = false;  // draw a progress bar on `err` (unless quiet)
+  LoadOptions load;         // --set, --seed, --solver, --stop, --step
+  bool no_figures = false;  // draw none (and remove those of an earlier run)
+  bool quiet = false;       // print nothing but errors
+  bool progress = false;    // draw a progress bar on `err` (unless quiet)
 };
 
 // Runs every file, or the study's run (a failing one does not stop the others); prints a

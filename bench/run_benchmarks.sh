@@ -6,16 +6,20 @@ set -euo pipefail
 build="${1:-build}"
 json="$(mktemp)"
 sweep_json="$(mktemp)"
-trap 'rm -f "$json" "$sweep_json"' EXIT
+startup_json="$(mktemp)"
+scale_json="$(mktemp)"
+trap 'rm -f "$json" "$sweep_json" "$startup_json" "$scale_json"' EXIT
 "$build/bench/blocksim_bench_simulation" --benchmark_repetitions=7 \
-  --benchmark_report_aggregates_only=true --benchmark_out="$json" --benchmark_out_format=json
+  --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true --benchmark_out="$json" --benchmark_out_format=json
 python3 - "$json" <<'PY'
 import json, sys
 runs = {b["run_name"]: b["real_time"] for b in json.load(open(sys.argv[1]))["benchmarks"]
         if b.get("aggregate_name") == "median"}
 engine, baseline = runs["BM_OscillatorEngine"], runs["BM_OscillatorHandWritten"]
 print(f"engine / hand-written (median, same run): {engine / baseline:.2f}")
-print(f"paper Figure 4 run (median): {runs['BM_PaperFigure4Run']:.1f} ms")
+figure4, fused = runs["BM_PaperFigure4Run"], runs["BM_PaperFigure4Fused"]
+print(f"paper Figure 4 run (median): {figure4:.1f} ms, fused by hand {fused:.1f} ms; "
+      f"blocksim / fused: {figure4 / fused:.2f}")
 PY
 # Sweeps. The repetitions of the benchmarks are interleaved at random, so that the machine's load
 # changing during the run does not pass for a difference between them.
@@ -36,5 +40,37 @@ for arg, what in (("0", "whole"), ("1", "cut to one step")):
     lone = medians[f"BM_LoneRun/one_step:{arg}"]["cpu_time"]
     print(f"run {what}: sweep run {sweep:.3g} ms / lone run (load + compile + run) {lone:.3g} ms "
           f"(median CPU time): {sweep / lone:.3f}")
+PY
+# Start-up of whole processes, each against /bin/true started the same way.
+"$build/bench/blocksim_bench_startup" --benchmark_repetitions=9 \
+  --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
+  --benchmark_out="$startup_json" --benchmark_out_format=json
+python3 - "$startup_json" <<'PY'
+import json, sys
+medians = {b["run_name"]: b["real_time"] for b in json.load(open(sys.argv[1]))["benchmarks"]
+           if b.get("aggregate_name") == "median"}
+base = medians.pop("BM_StartTrue/real_time")
+print(f"/bin/true: {base:.2f} ms (median wall time)")
+for name, value in medians.items():
+    print(f"{name.split('/')[0]}: {value:.2f} ms, {value - base:.2f} ms over /bin/true, "
+          f"{value / base:.1f} times it")
+PY
+# Scale: per-unit medians against the smallest model's, from one run.
+"$build/bench/blocksim_bench_scale" --benchmark_repetitions=5 \
+  --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true \
+  --benchmark_out="$scale_json" --benchmark_out_format=json
+python3 - "$scale_json" <<'PY'
+import json, sys
+medians = [b for b in json.load(open(sys.argv[1]))["benchmarks"]
+           if b.get("aggregate_name") == "median"]
+for family, counter, scale, unit in (
+        ("BM_Chain", "per_step_per_leaf", 1e9, "ns per rk4 step per leaf"),
+        ("BM_PaperLoops", "per_loop", 1e3, "ms per loop for 0.05 s simulated")):
+    rows = [(int(b["run_name"].split("/")[1]), b[counter]) for b in medians
+            if b["run_name"].startswith(family + "/")]
+    smallest = rows[0][1]
+    for size, value in rows:
+        print(f"{family}/{size}: {value * scale:.4g} {unit}, {value / smallest:.2f} times "
+              f"{family}/{rows[0][0]}'s")
 PY
 "$build/bench/blocksim_bench_render" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

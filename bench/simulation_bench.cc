@@ -1,7 +1,10 @@
-// Simulation speed. The paper's Figure 4 run (two closed ADRC loops, 1e5 rk4 steps) timed on its
-// own, and the engine's overhead as a ratio: the same harmonic oscillator integrated by the
-// engine (two Integrator blocks and a Gain) and by Boost.Odeint on a hand-written right-hand
-// side, with the same rk4 stepper and step count. run_benchmarks.sh prints the ratio of medians.
+// Simulation speed, as ratios to hand-written baselines measured in the same run:
+//  - the paper's Figure 4 run (two closed ADRC loops, 1e5 rk4 steps, its eleven signals logged
+//    every 1 ms), the engine's simulate phase against the same model as one fused loop
+//    (fused_figure4.h);
+//  - a harmonic oscillator integrated by the engine (two Integrator blocks and a Gain) and by
+//    Boost.Odeint on a hand-written right-hand side, with the same rk4 stepper and step count.
+// run_benchmarks.sh prints the ratios of medians.
 
 #include <benchmark/benchmark.h>
 
@@ -9,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/fused_figure4.h"
 #include "blocks/standard_blocks.h"
 #include "core/loader/diagram_loader.h"
 #include "core/simulator.h"
@@ -33,6 +37,13 @@ void BM_PaperFigure4Run(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_PaperFigure4Run)->Unit(benchmark::kMillisecond);
+
+// The baseline of BM_PaperFigure4Run: the same run as one hand-written loop.
+void BM_PaperFigure4Fused(benchmark::State& state) {
+  bench::FusedFigure4 fused;
+  for (auto _ : state) benchmark::DoNotOptimize(fused.Run());
+}
+BENCHMARK(BM_PaperFigure4Fused)->Unit(benchmark::kMillisecond);
 
 void BM_OscillatorEngine(benchmark::State& state) {
   for (auto _ : state) {

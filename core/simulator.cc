@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
 
 #include "core/base/errors.h"
 #include "core/base/numbers.h"
@@ -57,6 +58,7 @@ Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
   stepper_ = MakeStepper(config_, RightHandSide{this, &Simulator::EvaluateRightHandSide});
   x_ = run_.continuous_initial_state();
   scratch_ = x_;
+  evaluated_state_ = x_;
   crossing_functions_.assign(model_.num_zero_crossings(), 0.0);
   sliding_.assign(model_.num_zero_crossings(), 0);
   // A first reset sizes the stepper's temporaries, so that no run allocates.
@@ -67,12 +69,29 @@ Simulator::~Simulator() = default;
 
 void Simulator::EvaluateRightHandSide(void* simulator, const double* x, double* dxdt, double t) {
   Simulator& self = *static_cast<Simulator*>(simulator);
-  EvaluationBuffers& buffers = self.run_.buffers();
-  buffers.time = t;
-  buffers.continuous = x;
-  self.model_.EvaluateOutputs(self.run_);
+  self.EvaluateOutputsAt(t, x);
   self.model_.EvaluateDerivatives(self.run_, dxdt);
   ++self.stats_.derivative_evaluations;
+}
+
+// Blocks are pure functions of the point and of the discrete states and modes, which change only
+// in SettleAt (and there the outputs are evaluated again at once): the signals of the last point
+// evaluated stay valid until another point is. A step's end is asked for up to three times in a
+// row (the crossing check, the settling, the next step's first stage); it is computed once.
+void Simulator::EvaluateOutputsAt(double time, const double* state) {
+  EvaluationBuffers& buffers = run_.buffers();
+  buffers.time = time;
+  buffers.continuous = state;
+  const size_t bytes = evaluated_state_.size() * sizeof(double);
+  // Bit for bit, so that a skipped evaluation is certain to have given the same signals.
+  if (outputs_valid_ && std::memcmp(&time, &evaluated_time_, sizeof time) == 0 &&
+      std::memcmp(state, evaluated_state_.data(), bytes) == 0) {
+    return;
+  }
+  model_.EvaluateOutputs(run_);
+  outputs_valid_ = true;
+  evaluated_time_ = time;
+  std::memcpy(evaluated_state_.data(), state, bytes);
 }
 
 // The first point of a run: the initial state at config.start, settled, checked and logged.
@@ -80,6 +99,7 @@ void Simulator::Start() {
   stats_ = {};
   log_.Clear();
   run_.Reset();
+  outputs_valid_ = false;
   std::copy(run_.continuous_initial_state().begin(), run_.continuous_initial_state().end(),
             x_.begin());
   std::fill(sliding_.begin(), sliding_.end(), 0);
@@ -97,10 +117,7 @@ void Simulator::SetProgressCallback(std::function<void(double)> callback) {
 }
 
 void Simulator::Evaluate(double time, const std::vector<double>& state) {
-  EvaluationBuffers& buffers = run_.buffers();
-  buffers.time = time;
-  buffers.continuous = state.data();
-  model_.EvaluateOutputs(run_);
+  EvaluateOutputsAt(time, state.data());
 }
 
 // Step 4 of the loop: at a major step's time, outputs with the held discrete states and modes,

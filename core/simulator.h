@@ -64,6 +64,7 @@ class Simulator {
  private:
   void Start();
   void Evaluate(double time, const std::vector<double>& state);
+  void EvaluateOutputsAt(double time, const double* state);
   static void EvaluateRightHandSide(void* simulator, const double* x, double* dxdt, double t);
   bool SettleAt(double time);
   bool AnyCrossed() const;
@@ -82,6 +83,10 @@ class Simulator {
   std::unique_ptr<Stepper> stepper_;
   std::vector<double> x_;  // the continuous state at time_
   std::vector<double> scratch_;
+  // The point whose outputs the signal buffer holds, if outputs_valid_.
+  bool outputs_valid_ = false;
+  double evaluated_time_ = 0;
+  std::vector<double> evaluated_state_;
   std::vector<double> crossing_functions_;
   std::vector<char> sliding_;
   double time_ = 0;

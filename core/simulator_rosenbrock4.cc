@@ -2,7 +2,19 @@
 // std::allocator::construct, removed in C++20, so this one file is compiled as C++17 (see
 // core/CMakeLists.txt) and includes only core/stepper.h of the engine, whose types are the same
 // in both standards.
+//
+// A step allocates nothing, like the other solvers' (tests/core/allocation_test.cc). Two places
+// in Boost would otherwise allocate a Jacobian-sized matrix every step; both are dealt with here:
+//  - uBLAS's debug self-check of the LU factorisation copies the matrix and multiplies L U back,
+//    in every build without NDEBUG: turned off for this file;
+//  - rosenbrock4 forms J' = 1 / (gamma h) I - J with matrix::operator+=, which evaluates into a
+//    temporary matrix in case the right-hand side reads the matrix it updates. Its right-hand
+//    side, a scaled identity, never does, so that one operator+= is specialised below to add in
+//    place.
 
+#define BOOST_UBLAS_TYPE_CHECK 0
+
+#include <boost/core/ref.hpp>
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/stepper/rosenbrock4.hpp>
 #include <boost/numeric/odeint/stepper/rosenbrock4_controller.hpp>
@@ -12,11 +24,48 @@
 
 #include "core/stepper.h"
 
+namespace boost::numeric::ublas {
+
+using ScaledIdentity =
+    matrix_binary_scalar1_traits<const double, identity_matrix<double>,
+                                 scalar_multiplies<double, double>>::expression_type;
+
+template <>
+template <>
+inline matrix<double>& matrix<double>::operator+=(const matrix_expression<ScaledIdentity>& ae) {
+  return plus_assign(ae);
+}
+
+}  // namespace boost::numeric::ublas
+
 namespace blocksim {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
+
+// rosenbrock4's controller, counting the trial steps its error control refuses (a step refused
+// only for being longer than max_step, before any error estimate, is not counted).
+class CountingController : public odeint::rosenbrock4_controller<odeint::rosenbrock4<double>> {
+ public:
+  CountingController(double atol, double rtol, double max_step, long* rejected)
+      : rosenbrock4_controller(atol, rtol, max_step), max_step_(max_step), rejected_(rejected) {}
+
+  // The overload the dense-output stepper calls.
+  template <class System>
+  odeint::controlled_step_result try_step(System system, const state_type& x, time_type& t,
+                                          state_type& out, time_type& step) {
+    const bool too_long = max_step_ != 0 && step > max_step_;
+    const odeint::controlled_step_result result =
+        rosenbrock4_controller::try_step(system, x, t, out, step);
+    if (result == odeint::fail && !too_long) ++*rejected_;
+    return result;
+  }
+
+ private:
+  double max_step_;
+  long* rejected_;
+};
 
 // rosenbrock4 needs the Jacobian: here by forward differences of the model's right-hand side.
 class Rosenbrock4Stepper final : public Stepper {
@@ -26,8 +75,8 @@ class Rosenbrock4Stepper final : public Stepper {
 
   Rosenbrock4Stepper(RightHandSide system, const SimulatorConfig& config)
       : functions_{system, {}, {}, {}},
-        dense_(odeint::make_dense_output(config.atol, config.rtol, config.max_step,
-                                         odeint::rosenbrock4<double>())),
+        controller_(config.atol, config.rtol, config.max_step, &rejected_steps_),
+        dense_(boost::ref(controller_)),
         next_step_(config.step) {}
 
   void Reset(double time, const State& state) override {
@@ -35,6 +84,11 @@ class Rosenbrock4Stepper final : public Stepper {
     interpolated_.resize(state.size());
     std::copy(state.begin(), state.end(), interpolated_.begin());
     current_ = state;
+    // odeint sizes its temporaries on the first step (the stepper's, the controller's, the dense
+    // output's); sized here, no step allocates. A warm-up step would do it too, but would leave
+    // its error in the controller's memory, which steers the next step's size.
+    controller_.stepper().adjust_size(interpolated_);
+    dense_.adjust_size(interpolated_);  // the controller's and its own
     dense_.initialize(interpolated_, time, next_step_);
   }
 
@@ -95,7 +149,9 @@ class Rosenbrock4Stepper final : public Stepper {
   };
 
   Functions functions_;
-  odeint::result_of::make_dense_output<odeint::rosenbrock4<double>>::type dense_;
+  // The dense output steps through the controller by reference, so that Reset can reach it.
+  CountingController controller_;
+  odeint::rosenbrock4_dense_output<boost::reference_wrapper<CountingController>> dense_;
   double next_step_;
   State current_;
   Vector interpolated_;

@@ -73,12 +73,38 @@ class FixedStepper final : public SubSteppingStepper<PlainStepper> {
   double step_;
 };
 
+// odeint's step adjuster, counting the trial steps the error control refuses: it is asked for a
+// shorter step exactly when a trial step's error is too large (a step refused only for being
+// longer than max_step is not counted, as its error was never estimated).
+class CountingStepAdjuster : public odeint::default_step_adjuster<double, double> {
+ public:
+  CountingStepAdjuster(double max_step, long* rejected)
+      : default_step_adjuster(max_step), rejected_(rejected) {}
+
+  double decrease_step(double step, double error, int error_order) const {
+    ++*rejected_;
+    return default_step_adjuster::decrease_step(step, error, error_order);
+  }
+
+ private:
+  long* rejected_;
+};
+
+// An odeint error-controlled stepper that counts its refused steps.
+template <class ErrorStepper>
+using Controlled = odeint::controlled_runge_kutta<
+    ErrorStepper,
+    odeint::default_error_checker<double, typename ErrorStepper::algebra_type,
+                                  typename ErrorStepper::operations_type>,
+    CountingStepAdjuster>;
+
+using Dopri5Controlled = Controlled<odeint::runge_kutta_dopri5<State>>;
+
 class Dopri5Stepper final : public Stepper {
  public:
   Dopri5Stepper(RightHandSide system, const SimulatorConfig& config)
       : system_(system),
-        dense_(odeint::make_dense_output(config.atol, config.rtol, config.max_step,
-                                         odeint::runge_kutta_dopri5<State>())),
+        dense_(Dopri5Controlled({config.atol, config.rtol}, {config.max_step, &rejected_steps_})),
         next_step_(config.step) {}
 
   void Reset(double time, const State& state) override {
@@ -106,7 +132,7 @@ class Dopri5Stepper final : public Stepper {
 
  private:
   RightHandSide system_;
-  odeint::result_of::make_dense_output<odeint::runge_kutta_dopri5<State>>::type dense_;
+  odeint::dense_output_runge_kutta<Dopri5Controlled> dense_;
   double next_step_;
   State scratch_;  // initialize() must not read the state it overwrites
   bool warmed_up_ = false;
@@ -118,9 +144,14 @@ class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
  public:
   CashKarpStepper(RightHandSide system, const SimulatorConfig& config)
       : SubSteppingStepper(system),
-        controlled_(
-            odeint::make_controlled(config.atol, config.rtol, config.max_step, CashKarp54())),
+        controlled_({config.atol, config.rtol}, {config.max_step, &rejected_steps_}),
         next_step_(config.step) {}
+
+  void Reset(double time, const State& state) override {
+    SubSteppingStepper::Reset(time, state);
+    // odeint sizes the controller's temporaries on its first step; sized here, no step allocates.
+    controlled_.adjust_size(state);
+  }
 
   double Step(double limit) override {
     BeginStep();
@@ -128,7 +159,6 @@ class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
     double step = capped ? limit - t0_ : next_step_;
     double time = t0_;
     while (controlled_.try_step(system_, x1_, time, step) == odeint::fail) {
-      ++rejected_steps_;
       if (step < MinimumStep(time)) throw StepSizeUnderflow{time, step};
     }
     // A step shortened to land on the limit says nothing about the natural step size.
@@ -138,7 +168,7 @@ class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
   }
 
  private:
-  odeint::result_of::make_controlled<CashKarp54>::type controlled_;
+  Controlled<CashKarp54> controlled_;
   double next_step_;
 };
 

@@ -8,6 +8,7 @@ blocksim_library(NAME renderer
     font.cc
     geometry.cc
     gl_canvas.cc
+    gl_library.cc
     image.cc
     inset_layout.cc
     layout.cc
@@ -19,7 +20,18 @@ blocksim_library(NAME renderer
     text.cc
     ticks.cc
   DEPS blocksim::base
-  PRIVATE_DEPS PkgConfig::OSMESA PNG::PNG Freetype::Freetype)
+  PRIVATE_DEPS PNG::PNG Freetype::Freetype ${CMAKE_DL_LIBS})
+# libOSMesa is opened at the first figure (gl_library.cc), not linked: only its headers here, and
+# its soname (libOSMesa.so.8 from libOSMesa.so.8.0.0) for dlopen.
+target_include_directories(blocksim_renderer PRIVATE ${OSMESA_INCLUDE_DIRS})
+find_library(BLOCKSIM_OSMESA_FILE NAMES OSMesa HINTS ${OSMESA_LIBRARY_DIRS} REQUIRED)
+file(REAL_PATH "${BLOCKSIM_OSMESA_FILE}" osmesa_real_file)
+get_filename_component(osmesa_file_name "${osmesa_real_file}" NAME)
+string(REGEX MATCH "^lib[^/]*\\.so\\.[0-9]+" osmesa_soname "${osmesa_file_name}")
+if(NOT osmesa_soname)
+  message(FATAL_ERROR "cannot tell the soname of ${osmesa_real_file}")
+endif()
+target_compile_definitions(blocksim_renderer PRIVATE BLOCKSIM_OSMESA_LIBRARY="${osmesa_soname}")
 
 # A 2x2 example figure (step responses, a sharp peak with an inset), written to the given path.
 add_executable(blocksim_render_demo examples/render_demo.cc)

@@ -1,14 +1,12 @@
 #include "renderer/gl_canvas.h"
 
-#include <GL/osmesa.h>
-// GL/osmesa.h includes GL/gl.h.
-
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
 
 #include "core/base/errors.h"
+#include "renderer/gl_library.h"
 #include "renderer/stroke.h"
 
 namespace blocksim::renderer {
@@ -59,71 +57,71 @@ std::vector<std::uint8_t> RotateCounterClockwise(const TextBitmap& bitmap) {
 }  // namespace
 
 GlCanvas::GlCanvas(int width, int height, const Font& font, const Color& background)
-    : width_(width), height_(height), font_(font) {
-  context_ = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+    : gl_(Gl()), width_(width), height_(height), font_(font) {
+  context_ = gl_.OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
   if (context_ == nullptr) throw Error({}, "renderer: OSMesa cannot create a GL context");
   buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
-  if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-    OSMesaDestroyContext(context_);
+  if (!gl_.OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    gl_.OSMesaDestroyContext(context_);
     throw Error({}, "renderer: OSMesa cannot draw a " + std::to_string(width) + "x" +
                         std::to_string(height) + " image");
   }
-  glViewport(0, 0, width, height);
-  glMatrixMode(GL_PROJECTION);
-  glLoadIdentity();
-  glOrtho(0, width, height, 0, -1, 1);  // pixel coordinates, y down
-  glMatrixMode(GL_MODELVIEW);
-  glLoadIdentity();
-  glDisable(GL_DEPTH_TEST);
-  glDisable(GL_DITHER);
-  glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl_.glViewport(0, 0, width, height);
+  gl_.glMatrixMode(GL_PROJECTION);
+  gl_.glLoadIdentity();
+  gl_.glOrtho(0, width, height, 0, -1, 1);  // pixel coordinates, y down
+  gl_.glMatrixMode(GL_MODELVIEW);
+  gl_.glLoadIdentity();
+  gl_.glDisable(GL_DEPTH_TEST);
+  gl_.glDisable(GL_DITHER);
+  gl_.glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  gl_.glPixelStorei(GL_PACK_ALIGNMENT, 1);
   // The alpha channel is kept at zero: DrawPath uses it as scratch space for coverage.
-  glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 0);
-  glClear(GL_COLOR_BUFFER_BIT);
-  glEnable(GL_BLEND);
-  glGenTextures(1, &texture_);
-  glBindTexture(GL_TEXTURE_2D, texture_);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-  glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+  gl_.glClearColor(background.r / 255.0f, background.g / 255.0f, background.b / 255.0f, 0);
+  gl_.glClear(GL_COLOR_BUFFER_BIT);
+  gl_.glEnable(GL_BLEND);
+  gl_.glGenTextures(1, &texture_);
+  gl_.glBindTexture(GL_TEXTURE_2D, texture_);
+  gl_.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl_.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  gl_.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  gl_.glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  gl_.glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
 }
 
 GlCanvas::~GlCanvas() {
-  glDeleteTextures(1, &texture_);
-  OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-  OSMesaDestroyContext(context_);
+  gl_.glDeleteTextures(1, &texture_);
+  gl_.OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
+  gl_.OSMesaDestroyContext(context_);
 }
 
 void GlCanvas::SetClip(const std::optional<Rect>& rect) {
   if (!rect) {
-    glDisable(GL_SCISSOR_TEST);
+    gl_.glDisable(GL_SCISSOR_TEST);
     return;
   }
   const int left = static_cast<int>(std::floor(rect->left));
   const int right = static_cast<int>(std::ceil(rect->right));
   const int top = static_cast<int>(std::floor(rect->top));
   const int bottom = static_cast<int>(std::ceil(rect->bottom));
-  glEnable(GL_SCISSOR_TEST);
+  gl_.glEnable(GL_SCISSOR_TEST);
   // Scissor boxes are in GL window coordinates, whose rows count from the bottom.
-  glScissor(left, height_ - bottom, std::max(0, right - left), std::max(0, bottom - top));
+  gl_.glScissor(left, height_ - bottom, std::max(0, right - left), std::max(0, bottom - top));
 }
 
 void GlCanvas::FillQuad(const Rect& rect) {
   const std::array<float, 8> v = QuadCorners(rect);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glVertexPointer(2, GL_FLOAT, 0, v.data());
-  glDrawArrays(GL_QUADS, 0, 4);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  gl_.glEnableClientState(GL_VERTEX_ARRAY);
+  gl_.glVertexPointer(2, GL_FLOAT, 0, v.data());
+  gl_.glDrawArrays(GL_QUADS, 0, 4);
+  gl_.glDisableClientState(GL_VERTEX_ARRAY);
 }
 
 void GlCanvas::DrawRectangle(const Rect& rect, const Color& fill) {
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-  glBlendEquation(GL_FUNC_ADD);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glColor4ub(fill.r, fill.g, fill.b, fill.a);
+  gl_.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+  gl_.glBlendEquation(GL_FUNC_ADD);
+  gl_.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl_.glColor4ub(fill.r, fill.g, fill.b, fill.a);
   FillQuad(rect);
 }
 
@@ -142,29 +140,29 @@ void GlCanvas::DrawPath(const std::vector<Polyline>& lines, const LineStyle& sty
   box = {std::floor(box.left), std::floor(box.top), std::ceil(box.right), std::ceil(box.bottom)};
 
   // Pass 1: coverage into the alpha channel, the largest value where triangles overlap.
-  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-  glBlendEquation(GL_MAX);
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_COLOR_ARRAY);
-  glVertexPointer(2, GL_FLOAT, sizeof(GlVertex), &vertices[0].x);
-  glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(GlVertex), vertices[0].rgba);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
-  glDisableClientState(GL_COLOR_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
+  gl_.glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  gl_.glBlendEquation(GL_MAX);
+  gl_.glEnableClientState(GL_VERTEX_ARRAY);
+  gl_.glEnableClientState(GL_COLOR_ARRAY);
+  gl_.glVertexPointer(2, GL_FLOAT, sizeof(GlVertex), &vertices[0].x);
+  gl_.glColorPointer(4, GL_UNSIGNED_BYTE, sizeof(GlVertex), vertices[0].rgba);
+  gl_.glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(vertices.size()));
+  gl_.glDisableClientState(GL_COLOR_ARRAY);
+  gl_.glDisableClientState(GL_VERTEX_ARRAY);
 
   // Pass 2: the colour, weighted by the coverage.
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-  glBlendEquation(GL_FUNC_ADD);
-  glBlendFunc(GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA);
-  glColor4ub(style.color.r, style.color.g, style.color.b, 255);
+  gl_.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+  gl_.glBlendEquation(GL_FUNC_ADD);
+  gl_.glBlendFunc(GL_DST_ALPHA, GL_ONE_MINUS_DST_ALPHA);
+  gl_.glColor4ub(style.color.r, style.color.g, style.color.b, 255);
   FillQuad(box);
 
   // Pass 3: alpha back to zero for the next path.
-  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
-  glDisable(GL_BLEND);
-  glColor4ub(0, 0, 0, 0);
+  gl_.glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  gl_.glDisable(GL_BLEND);
+  gl_.glColor4ub(0, 0, 0, 0);
   FillQuad(box);
-  glEnable(GL_BLEND);
+  gl_.glEnable(GL_BLEND);
 }
 
 void GlCanvas::DrawText(const TextItem& text, const Color& color) {
@@ -193,26 +191,27 @@ void GlCanvas::DrawText(const TextItem& text, const Color& color) {
   quad.right = quad.left + columns;
   quad.bottom = quad.top + rows;
 
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
-  glBlendEquation(GL_FUNC_ADD);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-  glEnable(GL_TEXTURE_2D);
-  glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, columns, rows, 0, GL_ALPHA, GL_UNSIGNED_BYTE, pixels);
-  glColor4ub(color.r, color.g, color.b, color.a);
+  gl_.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_FALSE);
+  gl_.glBlendEquation(GL_FUNC_ADD);
+  gl_.glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  gl_.glEnable(GL_TEXTURE_2D);
+  gl_.glTexImage2D(GL_TEXTURE_2D, 0, GL_ALPHA, columns, rows, 0, GL_ALPHA, GL_UNSIGNED_BYTE,
+                   pixels);
+  gl_.glColor4ub(color.r, color.g, color.b, color.a);
   const std::array<float, 8> v = QuadCorners(quad);
   const float uv[] = {0, 0, 1, 0, 1, 1, 0, 1};
-  glEnableClientState(GL_VERTEX_ARRAY);
-  glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-  glVertexPointer(2, GL_FLOAT, 0, v.data());
-  glTexCoordPointer(2, GL_FLOAT, 0, uv);
-  glDrawArrays(GL_QUADS, 0, 4);
-  glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-  glDisableClientState(GL_VERTEX_ARRAY);
-  glDisable(GL_TEXTURE_2D);
+  gl_.glEnableClientState(GL_VERTEX_ARRAY);
+  gl_.glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+  gl_.glVertexPointer(2, GL_FLOAT, 0, v.data());
+  gl_.glTexCoordPointer(2, GL_FLOAT, 0, uv);
+  gl_.glDrawArrays(GL_QUADS, 0, 4);
+  gl_.glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+  gl_.glDisableClientState(GL_VERTEX_ARRAY);
+  gl_.glDisable(GL_TEXTURE_2D);
 }
 
 Image GlCanvas::Finish() {
-  glFinish();
+  gl_.glFinish();
   Image image{width_, height_, std::vector<std::uint8_t>(buffer_.size())};
   const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
   for (int row = 0; row < height_; ++row) {

@@ -21,9 +21,12 @@ struct osmesa_context;
 
 namespace blocksim::renderer {
 
+struct GlLibrary;
+
 class GlCanvas final : public Canvas {
  public:
-  // Makes a new OSMesa context current on this thread. Throws Error if Mesa cannot.
+  // Makes a new OSMesa context current on this thread, loading Mesa if this is the process's
+  // first canvas (gl_library.h). Throws Error if Mesa cannot be loaded or cannot draw.
   GlCanvas(int width, int height, const Font& font, const Color& background);
   ~GlCanvas() override;
   GlCanvas(const GlCanvas&) = delete;
@@ -40,6 +43,7 @@ class GlCanvas final : public Canvas {
  private:
   void FillQuad(const Rect& rect);
 
+  const GlLibrary& gl_;
   osmesa_context* context_ = nullptr;
   int width_;
   int height_;

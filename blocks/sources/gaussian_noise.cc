@@ -21,12 +21,31 @@ const ParameterTable<GaussianNoiseSettings>& Table() {
   return table;
 }
 
+// A stretch of the block's SplitMix64 stream, as a uniform random bit generator.
+class StreamWords {
+ public:
+  using result_type = std::uint64_t;
+  StreamWords(std::uint64_t key, std::uint64_t position) : key_(key), position_(position) {}
+  static constexpr result_type min() { return 0; }
+  static constexpr result_type max() { return ~result_type{0}; }
+  result_type operator()() { return SplitMix64Word(key_, position_++); }
+
+ private:
+  std::uint64_t key_;
+  std::uint64_t position_;
+};
+
+// Each draw's stretch: more words than a draw ever takes (the polar method's rejection loop
+// takes 2.55 on average; needing 2^32 has probability about 0.21^(2^31)).
+constexpr int kWordsPerDrawLog2 = 32;
+
 }  // namespace
 
 GaussianNoise::GaussianNoise(const GaussianNoiseSettings& settings)
     : Block(Table().block_type()),
       settings_(Table().Check(settings)),
-      standard_deviation_(std::sqrt(settings_.variance)) {
+      standard_deviation_(std::sqrt(settings_.variance)),
+      stream_key_(Mix64(settings_.seed)) {
   DeclareOutput("y", 1, "", Feedthrough::None());
   DeclareDiscreteState(Eigen::Vector2d(settings_.mean, 0), {settings_.period, settings_.offset},
                        {"value", "count"});
@@ -42,10 +61,13 @@ BlockType GaussianNoise::Describe() {
 }
 
 double GaussianNoise::StandardNormal(std::uint64_t seed, std::uint64_t index) {
-  // Mix64 makes every bit of the engine's seed depend on every bit of (seed, index), so
-  // neighbouring pairs seed unrelated engines.
-  std::mt19937_64 engine(Mix64(Mix64(seed) + index));
-  return std::normal_distribution<double>(0.0, 1.0)(engine);
+  // Mixing the seed makes neighbouring seeds start at unrelated points of SplitMix64's sequence.
+  return StandardNormalOfKey(Mix64(seed), index);
+}
+
+double GaussianNoise::StandardNormalOfKey(std::uint64_t key, std::uint64_t index) {
+  StreamWords words(key, index << kWordsPerDrawLog2);
+  return std::normal_distribution<double>(0.0, 1.0)(words);
 }
 
 void GaussianNoise::CalcOutput(int, const Context& context, VectorRef output) const {
@@ -56,7 +78,7 @@ void GaussianNoise::CalcDiscreteUpdate(const Context& context, VectorRef next_st
   const double count = context.discrete_state()[1];
   next_state[0] =
       settings_.mean +
-      standard_deviation_ * StandardNormal(settings_.seed, static_cast<std::uint64_t>(count));
+      standard_deviation_ * StandardNormalOfKey(stream_key_, static_cast<std::uint64_t>(count));
   next_state[1] = count + 1;
 }
 

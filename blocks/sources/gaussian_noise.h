@@ -9,6 +9,12 @@
 // of (seed, k): the same seed gives the same sequence whatever steps the solver takes, different
 // seeds give independent sequences, and the block keeps no hidden generator state.
 //
+// The draws come from one SplitMix64 stream per block, keyed once from the seed when the block
+// is built; z_k is std::normal_distribution fed by the stream's words from position k * 2^32 on
+// (the distribution takes a few words a draw, a varying number, so each draw has its own stretch
+// of the stream and stays computable alone). A draw costs a few word mixes: no generator is
+// seeded per draw.
+//
 // Ports: output y (width 1, any unit).
 
 #include <cstdint>
@@ -38,8 +44,12 @@ class GaussianNoise final : public Block {
   void CalcDiscreteUpdate(const Context& context, VectorRef next_state) const override;
 
  private:
+  // The same draw from the stream's key, Mix64(seed).
+  static double StandardNormalOfKey(std::uint64_t key, std::uint64_t index);
+
   GaussianNoiseSettings settings_;
   double standard_deviation_;
+  std::uint64_t stream_key_;
 };
 
 }  // namespace blocksim

@@ -3,6 +3,7 @@ blocksim_test(NAME engine_tests
     compile_errors_test.cc
     events_test.cc
     parameters_test.cc
+    rejected_steps_test.cc
     run_state_test.cc
     sample_hits_test.cc
     signal_log_test.cc

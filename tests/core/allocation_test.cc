@@ -50,8 +50,21 @@ void ExpectNoAllocationDuringRun(const std::string& solver) {
   EXPECT_EQ(simulator.log().rows(), 101u);
 }
 
-TEST(Allocations, NoneDuringAFixedStepRun) { ExpectNoAllocationDuringRun("rk4"); }
-TEST(Allocations, NoneDuringAnAdaptiveRun) { ExpectNoAllocationDuringRun("dopri5"); }
+TEST(Allocations, NoneDuringAFixedStepRun) {
+  ExpectNoAllocationDuringRun("euler");
+  ExpectNoAllocationDuringRun("rk4");
+}
+TEST(Allocations, NoneDuringAnAdaptiveRun) {
+  ExpectNoAllocationDuringRun("dopri5");
+  ExpectNoAllocationDuringRun("cash_karp54");
+}
+TEST(Allocations, NoneDuringAStiffRun) { ExpectNoAllocationDuringRun("rosenbrock4"); }
+
+// Every solver is covered above.
+TEST(Allocations, CoverEverySolver) {
+  EXPECT_EQ(SolverNames(),
+            (std::vector<std::string>{"euler", "rk4", "dopri5", "cash_karp54", "rosenbrock4"}));
+}
 
 TEST(Allocations, TheCounterSeesAllocations) {
   const long before = testing::AllocationCount();

@@ -103,9 +103,10 @@ TEST(ZeroCrossings, SaturatedSineIntegratesWithoutCrawling) {
   // is the integration error, rtol 1e-8 on |x| up to 2.4 over eight restarted stretches.
   EXPECT_NEAR(FinalValue(result.log, "x"), 0.0, 1e-6);
   // The smooth sine alone takes about 100 steps at rtol 1e-8 over two periods; each edge may add
-  // a few restarts, never hundreds.
+  // a few restarts, never hundreds, and a restart's first trial (at the step size from before the
+  // edge) may be refused, but not over and over.
   EXPECT_LT(result.stats.steps, 400);
-  EXPECT_EQ(result.stats.rejected_steps, 0);
+  EXPECT_LE(result.stats.rejected_steps, result.stats.events);
 }
 
 TEST(TimeEvents, AStepSwitchIsAMajorStep) {

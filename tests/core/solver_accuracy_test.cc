@@ -4,24 +4,16 @@
 
 #include <cmath>
 
+#include "tests/core/decay_diagram.h"
 #include "tests/core/diagram_runner.h"
 
 namespace blocksim {
 namespace {
 
 using testing::AddBlock;
+using testing::Decay;
 using testing::FinalValue;
 using testing::RunDiagram;
-
-// x' = -x, x(0) = 1: x(t) = exp(-t).
-Diagram Decay() {
-  Diagram d("decay");
-  AddBlock(d, "x", "Integrator", {{"x0", 1.0}});
-  AddBlock(d, "minus", "Gain", {{"k", -1.0}});
-  d.Connect("x.y", "minus.u");
-  d.Connect("minus.y", "x.u");
-  return d;
-}
 
 // x'' = -x, x(0) = 1, x'(0) = 0: x = cos t, x' = -sin t.
 Diagram Oscillator() {

@@ -1,5 +1,7 @@
+# fused_baseline_test.cc checks the benchmarks' hand-fused Figure 4 loop against the diagram.
 blocksim_test(NAME paper_tests
-  SOURCES paper_claims_test.cc paper_numbers_test.cc paper_run.cc
+  SOURCES paper_claims_test.cc paper_numbers_test.cc paper_run.cc fused_baseline_test.cc
+          ${PROJECT_SOURCE_DIR}/bench/fused_figure4.cc
   DEPS blocksim::loader blocksim::blocks)
 
 # Counts heap allocations with a replaced global operator new, so it needs a binary of its own.

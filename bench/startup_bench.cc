@@ -1,0 +1,85 @@
+// Start-up: the wall time of whole blocksim processes for commands that draw nothing, against
+// a process that does nothing (/bin/true) started the same way, and a run that draws a figure.
+// run_benchmarks.sh prints each as a ratio to /bin/true and its median minus /bin/true's.
+//
+// BLOCKSIM_STARTUP_EXE, when set, names the executable to measure instead of this build's (to
+// compare two builds on the same loaded machine).
+
+#include <benchmark/benchmark.h>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+const std::string kSource = BLOCKSIM_SOURCE_DIR;
+
+std::string Executable() {
+  const char* chosen = std::getenv("BLOCKSIM_STARTUP_EXE");
+  return chosen != nullptr && *chosen != '\0' ? chosen : BLOCKSIM_EXE;
+}
+
+// Runs `argv` with stdout and stderr to /dev/null and waits for it; whether it exited with 0.
+bool RunProcess(const std::vector<std::string>& argv) {
+  std::vector<char*> pointers;
+  for (const std::string& arg : argv) pointers.push_back(const_cast<char*>(arg.c_str()));
+  pointers.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  pid_t pid;
+  const int failed = posix_spawn(&pid, pointers[0], &actions, nullptr, pointers.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (failed) return false;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 0;
+}
+
+void Measure(benchmark::State& state, const std::vector<std::string>& argv) {
+  for (auto _ : state) {
+    if (!RunProcess(argv)) {
+      state.SkipWithError(("failed: " + argv[0] + " " + argv[1]).c_str());
+      break;
+    }
+  }
+}
+
+const std::string kOutput =
+    (std::filesystem::temp_directory_path() / "blocksim_startup_bench").string();
+
+void BM_StartTrue(benchmark::State& state) { Measure(state, {"/bin/true"}); }
+void BM_StartVersion(benchmark::State& state) { Measure(state, {Executable(), "--version"}); }
+void BM_StartBlocks(benchmark::State& state) { Measure(state, {Executable(), "blocks"}); }
+void BM_StartValidate(benchmark::State& state) {
+  Measure(state, {Executable(), "validate", kSource + "/diagrams/paper/fig4_disturbance.xml"});
+}
+// A 0.2 s first-order lag (200 rk4 steps) whose diagram has no figure.
+void BM_StartRunWithoutFigures(benchmark::State& state) {
+  Measure(state,
+          {Executable(), "run", kSource + "/tests/cli/data/first_order.xml", "-q", "-o", kOutput});
+}
+// The same kind of run with one 320 x 240 figure: what the first figure costs.
+void BM_StartRunWithAFigure(benchmark::State& state) {
+  Measure(state, {Executable(), "run", kSource + "/tests/cli/data/ramp_integral.xml", "-q", "-o",
+                  kOutput});
+}
+
+BENCHMARK(BM_StartTrue)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StartVersion)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StartBlocks)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StartValidate)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StartRunWithoutFigures)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StartRunWithAFigure)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -1,0 +1,57 @@
+// Graphics only when drawn: the commands that draw nothing never load Mesa (and LLVM with it),
+// and the first figure does. A binary of its own, since whether the library is loaded is a
+// property of the whole process.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "renderer/gl_library.h"
+#include "tests/cli/cli_fixture.h"
+
+namespace blocksim {
+namespace {
+
+// Whether the OSMesa library is mapped into this process.
+bool MesaMapped() {
+  std::ifstream maps("/proc/self/maps");
+  std::string line;
+  while (std::getline(maps, line)) {
+    if (line.find("libOSMesa") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(LazyGraphics, OnlyTheFirstFigureLoadsMesa) {
+  TempDir dir;
+  const std::string diagram = DataFile("ramp_integral.xml");  // one figure, x.png
+  const std::string out = dir.path() + "/out";
+  const std::string figure = out + "/ramp_integral/x.png";
+
+  EXPECT_EQ(Cli({"--version"}).code, 0);
+  EXPECT_EQ(Cli({"blocks"}).code, 0);
+  EXPECT_EQ(Cli({"validate", diagram}).code, 0);
+  const CliResult quiet_run = Cli({"run", diagram, "--no-figures", "-o", out});
+  EXPECT_EQ(quiet_run.code, 0) << quiet_run.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/ramp_integral/signals.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/ramp_integral/metrics.json"));
+  EXPECT_FALSE(std::filesystem::exists(figure));
+  EXPECT_FALSE(renderer::GlLibraryLoaded());
+  EXPECT_FALSE(MesaMapped());
+
+  const CliResult drawn = Cli({"run", diagram, "-o", out});
+  EXPECT_EQ(drawn.code, 0) << drawn.err;
+  EXPECT_TRUE(std::filesystem::exists(figure));
+  EXPECT_TRUE(renderer::GlLibraryLoaded());
+  EXPECT_TRUE(MesaMapped());
+
+  // A run without figures removes the earlier run's, which would not match its signals.
+  EXPECT_EQ(Cli({"run", diagram, "--no-figures", "-o", out}).code, 0);
+  EXPECT_FALSE(std::filesystem::exists(figure));
+  EXPECT_TRUE(std::filesystem::exists(out + "/ramp_integral/signals.csv"));
+}
+
+}  // namespace
+}  // namespace blocksim
