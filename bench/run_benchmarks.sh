@@ -66,8 +66,8 @@ medians = [b for b in json.load(open(sys.argv[1]))["benchmarks"]
 for family, counter, scale, unit in (
         ("BM_Chain", "per_step_per_leaf", 1e9, "ns per rk4 step per leaf"),
         ("BM_PaperLoops", "per_loop", 1e3, "ms per loop for 0.05 s simulated")):
-    rows = [(int(b["run_name"].split("/")[1]), b[counter]) for b in medians
-            if b["run_name"].startswith(family + "/")]
+    rows = sorted((int(b["run_name"].split("/")[1]), b[counter]) for b in medians
+                  if b["run_name"].startswith(family + "/"))
     smallest = rows[0][1]
     for size, value in rows:
         print(f"{family}/{size}: {value * scale:.4g} {unit}, {value / smallest:.2f} times "
