@@ -4,6 +4,7 @@ blocksim_test(NAME engine_tests
     events_test.cc
     exact_switching_test.cc
     parameters_test.cc
+    rejected_steps_test.cc
     run_state_test.cc
     sample_hits_test.cc
     signal_log_test.cc
