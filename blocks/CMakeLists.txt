@@ -3,6 +3,10 @@
 blocksim_library(NAME blocks
   SOURCES
     adrc/adrc_law.cc
+    adrc/discrete_eso.cc
+    adrc/discrete_leso.cc
+    adrc/discrete_nleso.cc
+    adrc/discrete_sond.cc
     adrc/extended_state_observer.cc
     adrc/fal.cc
     adrc/fhan.cc
@@ -16,6 +20,14 @@ blocksim_library(NAME blocks
     adrc/sond.cc
     adrc/state_error_feedback.cc
     adrc/tracking_differentiator.cc
+    discrete/discrete_filter.cc
+    discrete/discrete_integrator.cc
+    discrete/discrete_pid.cc
+    discrete/discrete_state_space.cc
+    discrete/discrete_transfer_function.cc
+    discrete/integration_rule.cc
+    discrete/reset_trigger.cc
+    discrete/unit_delay.cc
     discrete/zero_order_hold.cc
     indices/iae.cc
     indices/ise.cc
@@ -26,6 +38,8 @@ blocksim_library(NAME blocks
     math/gain.cc
     math/integrator.cc
     math/mux.cc
+    math/pid.cc
+    math/pid_settings.cc
     math/product.cc
     math/state_space.cc
     math/sum.cc

@@ -1,4 +1,7 @@
 #include "blocks/adrc/adrc_law.h"
+#include "blocks/adrc/discrete_leso.h"
+#include "blocks/adrc/discrete_nleso.h"
+#include "blocks/adrc/discrete_sond.h"
 #include "blocks/adrc/fhan_td.h"
 #include "blocks/adrc/han_eso.h"
 #include "blocks/adrc/inlsef.h"
@@ -33,6 +36,9 @@ void RegisterAdrcBlocks(BlockRegistry& registry) {
   registry.Add(Iae::Describe());
   registry.Add(Ise::Describe());
   registry.Add(Isu::Describe());
+  registry.Add(DiscreteSond::Describe());
+  registry.Add(DiscreteLeso::Describe());
+  registry.Add(DiscreteNleso::Describe());
 }
 
 }  // namespace blocksim

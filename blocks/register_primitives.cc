@@ -1,8 +1,15 @@
+#include "blocks/discrete/discrete_filter.h"
+#include "blocks/discrete/discrete_integrator.h"
+#include "blocks/discrete/discrete_pid.h"
+#include "blocks/discrete/discrete_state_space.h"
+#include "blocks/discrete/discrete_transfer_function.h"
+#include "blocks/discrete/unit_delay.h"
 #include "blocks/discrete/zero_order_hold.h"
 #include "blocks/math/demux.h"
 #include "blocks/math/gain.h"
 #include "blocks/math/integrator.h"
 #include "blocks/math/mux.h"
+#include "blocks/math/pid.h"
 #include "blocks/math/product.h"
 #include "blocks/math/state_space.h"
 #include "blocks/math/sum.h"
@@ -37,6 +44,13 @@ void RegisterPrimitiveBlocks(BlockRegistry& registry) {
   registry.Add(Saturation::Describe());
   registry.Add(Sign::Describe());
   registry.Add(ZeroOrderHold::Describe());
+  registry.Add(UnitDelay::Describe());
+  registry.Add(DiscreteIntegrator::Describe());
+  registry.Add(DiscreteStateSpace::Describe());
+  registry.Add(DiscreteTransferFunction::Describe());
+  registry.Add(DiscreteFilter::Describe());
+  registry.Add(Pid::Describe());
+  registry.Add(DiscretePid::Describe());
 }
 
 }  // namespace blocksim

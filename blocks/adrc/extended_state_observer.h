@@ -64,6 +64,10 @@ class ExtendedStateObserver : public Block {
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcDerivatives(const Context& context, VectorRef derivatives) const override;
 
+  // Writes h_i(e), i = 1 .. n + 1, into `injection`. Public for the sampled observers
+  // (blocks/adrc/discrete_eso.h), which apply the same injections at their hits.
+  virtual void Injection(double e, VectorRef injection) const = 0;
+
  protected:
   // The gain beta_i (i = 1 .. n + 1) an observer of order n derives from the bandwidth w0.
   using GainRule = double (*)(int n, int i, double w0);
@@ -71,9 +75,6 @@ class ExtendedStateObserver : public Block {
   // Declares ports and state from settings that the observer's table has checked; the sizes of
   // beta and x0 are checked here, against the order.
   ExtendedStateObserver(const std::string& type, const EsoSettings& settings, GainRule rule);
-
-  // Writes h_i(e), i = 1 .. n + 1, into `injection`.
-  virtual void Injection(double e, VectorRef injection) const = 0;
 
  private:
   int order_;

@@ -6,15 +6,16 @@ namespace blocksim {
 namespace {
 
 const ParameterTable<LesoSettings>& Table() {
-  static const ParameterTable<LesoSettings> table(
-      "Leso", EsoFields<LesoSettings>("C(n+1, i) w0^i (all poles at -w0)"));
+  static const ParameterTable<LesoSettings> table("Leso", EsoFields<LesoSettings>(Leso::kGainRule));
   return table;
 }
 
 }  // namespace
 
-Leso::Leso(const LesoSettings& settings)
-    : ExtendedStateObserver(Table().block_type(), Table().Check(settings), &Leso::BandwidthGain) {}
+Leso::Leso(const LesoSettings& settings) : Leso(settings, Table().block_type()) {}
+
+Leso::Leso(const LesoSettings& settings, const std::string& block_type)
+    : ExtendedStateObserver(block_type, Table().Check(settings), &Leso::BandwidthGain) {}
 
 double Leso::BandwidthGain(int n, int i, double w0) { return Binomial(n + 1, i) * std::pow(w0, i); }
 

@@ -22,12 +22,16 @@ using LesoSettings = EsoSettings;
 class Leso final : public ExtendedStateObserver {
  public:
   explicit Leso(const LesoSettings& settings);
+  // The same observer inside another block type (DiscreteLeso), whose errors name that type;
+  // `settings` must obey this block's table (that type's table repeats its fields).
+  Leso(const LesoSettings& settings, const std::string& block_type);
   static BlockType Describe();
 
   // beta_i = C(n + 1, i) w0^i.
   static double BandwidthGain(int n, int i, double w0);
+  // The gain rule as a parameter's help states it.
+  static constexpr const char* kGainRule = "C(n+1, i) w0^i (all poles at -w0)";
 
- protected:
   void Injection(double e, VectorRef injection) const override;
 };
 

@@ -10,34 +10,16 @@ namespace blocksim {
 namespace {
 
 const ParameterTable<NlesoSettings>& Table() {
-  static const ParameterTable<NlesoSettings> table("Nleso", [] {
-    auto fields = EsoFields<NlesoSettings>("C(n+1, i) w0^(i-1), eq. (10)");
-    fields.push_back(
-        Field("c", &NlesoSettings::c, "", "weights c_1..c_n+1 of g_i, decreasing (eq. 11)")
-            .Rule(Positive())
-            .Required());
-    fields.push_back(
-        Field("K_alpha", &NlesoSettings::K_alpha, "", "gain of the |x|^alpha sgn(x) term")
-            .Rule(NonNegative())
-            .Required());
-    fields.push_back(Field("alpha", &NlesoSettings::alpha, "",
-                           "exponent of the K_alpha term (below 1 in the paper)")
-                         .Rule(Positive())
-                         .Required());
-    fields.push_back(Field("K_beta", &NlesoSettings::K_beta, "", "gain of the |x|^beta x term")
-                         .Rule(NonNegative()));
-    fields.push_back(Field("beta_exponent", &NlesoSettings::beta_exponent, "",
-                           "the exponent beta of the K_beta term (eq. 11)")
-                         .Rule(NonNegative()));
-    return fields;
-  }());
+  static const ParameterTable<NlesoSettings> table("Nleso", NlesoFields<NlesoSettings>());
   return table;
 }
 
 }  // namespace
 
-Nleso::Nleso(const NlesoSettings& s)
-    : ExtendedStateObserver(Table().block_type(), Table().Check(s), &Nleso::BandwidthGain),
+Nleso::Nleso(const NlesoSettings& s) : Nleso(s, Table().block_type()) {}
+
+Nleso::Nleso(const NlesoSettings& s, const std::string& block_type)
+    : ExtendedStateObserver(block_type, Table().Check(s), &Nleso::BandwidthGain),
       settings_(s),
       beta_c_(order() + 1) {
   if (!(s.w0 > 0)) {

@@ -32,9 +32,36 @@ struct NlesoSettings : EsoSettings {
   double beta_exponent = 0;
 };
 
+// The fields of the Nleso's table, for a settings struct derived from NlesoSettings (Nleso's and
+// DiscreteNleso's).
+template <class Settings>
+std::vector<ParameterField<Settings>> NlesoFields() {
+  using S = NlesoSettings;
+  auto fields = EsoFields<Settings>("C(n+1, i) w0^(i-1), eq. (10)");
+  fields.push_back(Field<Settings>("c", &S::c, "", "weights c_1..c_n+1 of g_i, decreasing (eq. 11)")
+                       .Rule(Positive())
+                       .Required());
+  fields.push_back(Field<Settings>("K_alpha", &S::K_alpha, "", "gain of the |x|^alpha sgn(x) term")
+                       .Rule(NonNegative())
+                       .Required());
+  fields.push_back(
+      Field<Settings>("alpha", &S::alpha, "", "exponent of the K_alpha term (below 1 in the paper)")
+          .Rule(Positive())
+          .Required());
+  fields.push_back(
+      Field<Settings>("K_beta", &S::K_beta, "", "gain of the |x|^beta x term").Rule(NonNegative()));
+  fields.push_back(Field<Settings>("beta_exponent", &S::beta_exponent, "",
+                                   "the exponent beta of the K_beta term (eq. 11)")
+                       .Rule(NonNegative()));
+  return fields;
+}
+
 class Nleso final : public ExtendedStateObserver {
  public:
   explicit Nleso(const NlesoSettings& settings);
+  // The same observer inside another block type (DiscreteNleso), whose errors name that type;
+  // `settings` must obey this block's table (that type's table repeats its fields).
+  Nleso(const NlesoSettings& settings, const std::string& block_type);
   static BlockType Describe();
 
   // beta_i = C(n + 1, i) w0^(i - 1), eq. (10).
@@ -43,7 +70,6 @@ class Nleso final : public ExtendedStateObserver {
   // g(x) / c_i = K_alpha |x|^alpha sgn(x) + K_beta |x|^beta x, eq. (11) without its c_i.
   double G(double x) const;
 
- protected:
   void Injection(double e, VectorRef injection) const override;
 
  private:

@@ -6,25 +6,16 @@ namespace blocksim {
 namespace {
 
 const ParameterTable<SondSettings>& Table() {
-  using S = SondSettings;
-  static const ParameterTable<S> table(
-      "Sond", {Field("a", &S::a, "", "weight of the tanh term against the linear term, 0..1")
-                   .Rule(InRange(0, 1))
-                   .Required(),
-               Field("b", &S::b, "", "slope factor inside tanh").Rule(Positive()).Required(),
-               Field("c", &S::c, "", "error scale inside tanh").Rule(Positive()).Required(),
-               Field("sigma", &S::sigma, "1/s", "speed factor: larger tracks faster")
-                   .Rule(Positive())
-                   .Required(),
-               InitialStateField<S>()});
+  static const ParameterTable<SondSettings> table("Sond", SondFields<SondSettings>());
   return table;
 }
 
 }  // namespace
 
-Sond::Sond(const SondSettings& settings)
-    : TrackingDifferentiator(Table().block_type(), Table().Check(settings).z0),
-      settings_(settings) {}
+Sond::Sond(const SondSettings& settings) : Sond(settings, Table().block_type()) {}
+
+Sond::Sond(const SondSettings& settings, const std::string& block_type)
+    : TrackingDifferentiator(block_type, Table().Check(settings).z0), settings_(settings) {}
 
 double Sond::Acceleration(double error, double z2) const {
   const SondSettings& s = settings_;

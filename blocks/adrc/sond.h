@@ -34,9 +34,28 @@ struct SondSettings {
   std::vector<double> z0 = {0, 0};
 };
 
+// The fields of the Sond's table, for a settings struct derived from SondSettings (Sond's and
+// DiscreteSond's).
+template <class Settings>
+std::vector<ParameterField<Settings>> SondFields() {
+  using S = SondSettings;
+  return {Field<Settings>("a", &S::a, "", "weight of the tanh term against the linear term, 0..1")
+              .Rule(InRange(0, 1))
+              .Required(),
+          Field<Settings>("b", &S::b, "", "slope factor inside tanh").Rule(Positive()).Required(),
+          Field<Settings>("c", &S::c, "", "error scale inside tanh").Rule(Positive()).Required(),
+          Field<Settings>("sigma", &S::sigma, "1/s", "speed factor: larger tracks faster")
+              .Rule(Positive())
+              .Required(),
+          InitialStateField<Settings>()};
+}
+
 class Sond final : public TrackingDifferentiator {
  public:
   explicit Sond(const SondSettings& settings);
+  // The same differentiator inside another block type (DiscreteSond), whose errors name that
+  // type; `settings` must obey this block's table (that type's table repeats its fields).
+  Sond(const SondSettings& settings, const std::string& block_type);
   static BlockType Describe();
 
   double Acceleration(double error, double z2) const override;

@@ -21,7 +21,7 @@ namespace blocksim {
 // The "z0" field every TD's table holds, for the member z0 = (z1(0), z2(0)) of its settings.
 template <class Settings>
 ParameterField<Settings> InitialStateField() {
-  return Field("z0", &Settings::z0, "", "initial state (z1(0), z2(0))");
+  return Field<Settings>("z0", &Settings::z0, "", "initial state (z1(0), z2(0))");
 }
 
 class TrackingDifferentiator : public Block {

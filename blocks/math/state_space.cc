@@ -9,13 +9,7 @@ namespace {
 
 const ParameterTable<StateSpaceSettings>& Table() {
   using S = StateSpaceSettings;
-  static const ParameterTable<S> table(
-      "StateSpace",
-      {Field("A", &S::A, "", "the n x n state matrix, row-major").Required(),
-       Field("B", &S::B, "", "the n x m input matrix, row-major").Required(),
-       Field("C", &S::C, "", "the p x n output matrix, row-major").Required(),
-       Field("D", &S::D, "", "the p x m feedthrough matrix, row-major; 0 for none"),
-       Field("x0", &S::x0, "", "the initial state: one value for every state, or n values")});
+  static const ParameterTable<S> table("StateSpace", StateSpaceFields<S>());
   return table;
 }
 
@@ -28,29 +22,30 @@ Eigen::MatrixXd FromRowMajor(const std::vector<double>& values, Eigen::Index row
 
 // k with values.size() == n * k: the inputs of B or the outputs of C (values is not empty, as a
 // required parameter).
-Eigen::Index OtherDimension(const std::vector<double>& values, Eigen::Index n,
-                            const std::string& name, const std::string& shape) {
+Eigen::Index OtherDimension(const std::string& type, const std::vector<double>& values,
+                            Eigen::Index n, const std::string& name, const std::string& shape) {
   const auto size = static_cast<Eigen::Index>(values.size());
   if (size % n != 0) {
-    FailParameter(Table().block_type(), name,
+    FailParameter(type, name,
                   "must have " + shape + " elements for n = " + std::to_string(n) +
                       " states, got " + std::to_string(size));
   }
   return size / n;
 }
 
-// The matrices from their flat lists, whose sizes must agree.
-StateSpaceMatrices FromSettings(const StateSpaceSettings& s) {
+}  // namespace
+
+StateSpaceMatrices MatricesFromSettings(const std::string& type, const StateSpaceSettings& s) {
   const auto n = static_cast<Eigen::Index>(std::lround(std::sqrt(static_cast<double>(s.A.size()))));
   if (n * n != static_cast<Eigen::Index>(s.A.size())) {
-    FailParameter(Table().block_type(), "A",
+    FailParameter(type, "A",
                   "must have n * n elements for some n >= 1, got " + std::to_string(s.A.size()));
   }
-  const Eigen::Index m = OtherDimension(s.B, n, "B", "n * m");
-  const Eigen::Index p = OtherDimension(s.C, n, "C", "p * n");
+  const Eigen::Index m = OtherDimension(type, s.B, n, "B", "n * m");
+  const Eigen::Index p = OtherDimension(type, s.C, n, "C", "p * n");
   const bool zero_d = s.D.size() == 1 && s.D.front() == 0;
   if (!zero_d && static_cast<Eigen::Index>(s.D.size()) != p * m) {
-    FailParameter(Table().block_type(), "D",
+    FailParameter(type, "D",
                   "must have p * m = " + std::to_string(p * m) + " elements or be 0, got " +
                       std::to_string(s.D.size()));
   }
@@ -58,10 +53,9 @@ StateSpaceMatrices FromSettings(const StateSpaceSettings& s) {
           zero_d ? Eigen::MatrixXd::Zero(p, m) : FromRowMajor(s.D, p, m)};
 }
 
-}  // namespace
-
 StateSpace::StateSpace(const StateSpaceSettings& settings)
-    : StateSpace(Table().block_type(), FromSettings(Table().Check(settings)),
+    : StateSpace(Table().block_type(),
+                 MatricesFromSettings(Table().block_type(), Table().Check(settings)),
                  ToEigen(settings.x0)) {}
 
 StateSpace::StateSpace(const std::string& type, StateSpaceMatrices matrices,

@@ -36,6 +36,24 @@ struct StateSpaceMatrices {
   Eigen::MatrixXd d;
 };
 
+// The fields of A, B, C, D and x0, for the table of a settings struct derived from
+// StateSpaceSettings (StateSpace's and DiscreteStateSpace's).
+template <class Settings>
+std::vector<ParameterField<Settings>> StateSpaceFields() {
+  using S = StateSpaceSettings;
+  return {Field<Settings>("A", &S::A, "", "the n x n state matrix, row-major").Required(),
+          Field<Settings>("B", &S::B, "", "the n x m input matrix, row-major").Required(),
+          Field<Settings>("C", &S::C, "", "the p x n output matrix, row-major").Required(),
+          Field<Settings>("D", &S::D, "", "the p x m feedthrough matrix, row-major; 0 for none"),
+          Field<Settings>("x0", &S::x0, "",
+                          "the initial state: one value for every state, or n values")};
+}
+
+// The matrices from their flat lists, whose sizes must agree; a disagreement is reported as a
+// parameter of block type `type`.
+StateSpaceMatrices MatricesFromSettings(const std::string& type,
+                                        const StateSpaceSettings& settings);
+
 class StateSpace : public Block {
  public:
   explicit StateSpace(const StateSpaceSettings& settings);

@@ -12,9 +12,11 @@
 namespace blocksim::testing {
 namespace {
 
+// diagrams/paper/<name>.xml, or diagrams/<name>.xml for a name with its folder.
 std::string DiagramPath(const std::string& name) {
   const char* root = std::getenv("BLOCKSIM_SOURCE_DIR");
-  return std::string(root ? root : ".") + "/diagrams/paper/" + name + ".xml";
+  const std::string folder = name.find('/') == std::string::npos ? "paper/" : "";
+  return std::string(root ? root : ".") + "/diagrams/" + folder + name + ".xml";
 }
 
 PaperRun Run(const std::string& name, std::optional<double> step = std::nullopt) {

@@ -1,6 +1,7 @@
 #pragma once
-// Runs one of the paper's diagrams (diagrams/paper/<name>.xml) and keeps what the paper's tests
-// read: the log, and the final value of every performance index.
+// Runs one of the paper's diagrams (diagrams/paper/<name>.xml, or diagrams/<folder>/<name>.xml
+// when the name is "<folder>/<name>") and keeps what the paper's tests read: the log, and the
+// final value of every performance index.
 
 #include <map>
 #include <string>

@@ -1,6 +1,7 @@
 blocksim_test(NAME adrc_block_tests
   SOURCES
     adrc_law_test.cc
+    discrete_observer_test.cc
     fal_test.cc
     observer_test.cc
     performance_index_test.cc

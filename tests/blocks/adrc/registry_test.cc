@@ -19,8 +19,9 @@ BlockRegistry AdrcRegistry() {
 TEST(RegisterAdrcBlocks, EveryTypeWithItsCategory) {
   const BlockRegistry registry = AdrcRegistry();
   const std::set<std::string> plants = {"PmdcMotor", "PmdcMotorBrunovsky"};
-  const std::set<std::string> adrc = {"Sond", "LinearTd", "FhanTd", "Inlsef", "Nlsef",
-                                      "Leso", "Nleso",    "HanEso", "AdrcLaw"};
+  const std::set<std::string> adrc = {"Sond",    "LinearTd",     "FhanTd",       "Inlsef",
+                                      "Nlsef",   "Leso",         "Nleso",        "HanEso",
+                                      "AdrcLaw", "DiscreteSond", "DiscreteLeso", "DiscreteNleso"};
   const std::set<std::string> indices = {"Itae", "Iae", "Ise", "Isu"};
   EXPECT_EQ(registry.All().size(), plants.size() + adrc.size() + indices.size());
   for (const BlockType* type : registry.All()) {
@@ -67,7 +68,10 @@ TEST(RegisterAdrcBlocks, RequiredParameters) {
       {"Itae", {}},
       {"Iae", {}},
       {"Ise", {}},
-      {"Isu", {}}};
+      {"Isu", {}},
+      {"DiscreteSond", {"a", "b", "c", "sigma"}},
+      {"DiscreteLeso", {"b0"}},
+      {"DiscreteNleso", {"b0", "c", "K_alpha", "alpha"}}};
   const BlockRegistry registry = AdrcRegistry();
   for (const BlockType* type : registry.All()) {
     std::set<std::string> names;

@@ -7,6 +7,7 @@ blocksim_test(NAME primitive_block_tests
     gaussian_noise_test.cc
     integrator_test.cc
     mux_test.cc
+    pid_test.cc
     primitive_diagram_test.cc
     product_test.cc
     ramp_test.cc

@@ -16,9 +16,12 @@ namespace {
 const std::map<BlockCategory, std::vector<std::string>> kTypesByCategory = {
     {BlockCategory::kSources, {"Constant", "Step", "Clock", "Ramp", "Sine", "GaussianNoise"}},
     {BlockCategory::kMath,
-     {"Gain", "Sum", "Product", "Integrator", "StateSpace", "TransferFunction", "Mux", "Demux"}},
+     {"Gain", "Sum", "Product", "Integrator", "StateSpace", "TransferFunction", "Mux", "Demux",
+      "Pid"}},
     {BlockCategory::kNonlinear, {"Saturation", "Sign"}},
-    {BlockCategory::kDiscrete, {"ZeroOrderHold"}}};
+    {BlockCategory::kDiscrete,
+     {"ZeroOrderHold", "UnitDelay", "DiscreteIntegrator", "DiscreteStateSpace",
+      "DiscreteTransferFunction", "DiscreteFilter", "DiscretePid"}}};
 
 BlockRegistry Primitives() {
   BlockRegistry registry;
