@@ -12,8 +12,10 @@
 namespace blocksim::testing {
 namespace {
 
+// diagrams/paper/<name>.xml, or diagrams/<name>.xml for a name with its folder.
 std::string DiagramPath(const std::string& name) {
-  return test_support::SourceDir() + "/diagrams/paper/" + name + ".xml";
+  const std::string folder = name.find('/') == std::string::npos ? "paper/" : "";
+  return test_support::SourceDir() + "/diagrams/" + folder + name + ".xml";
 }
 
 PaperRun Run(const std::string& name, std::optional<double> step = std::nullopt) {
