@@ -19,10 +19,13 @@ add_library(blocksim_app STATIC
   error_report.cc
   feedback_wires.cc
   figure_builder.cc
+  folder_lock.cc
   graphviz_render.cc
   histogram.cc
+  interrupt_signals.cc
   kept_signals.cc
   key_parameters.cc
+  logged_columns.cc
   merge_command.cc
   metrics.cc
   name_groups.cc
@@ -33,14 +36,15 @@ add_library(blocksim_app STATIC
   progress_bar.cc
   report_command.cc
   run_command.cc
+  run_watch.cc
   runs_csv.cc
   shard_manifest.cc
   slurm_script.cc
+  stale_outputs.cc
   study_run_overrides.cc
   study_runner.cc
   sweep_command.cc
   sweep_figures.cc
-  sweep_interrupt.cc
   sweep_outputs.cc
   sweep_plots.cc
   sweep_progress.cc

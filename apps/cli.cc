@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <charconv>
+#include <cmath>
 #include <cstdint>
 #include <exception>
 #include <optional>
@@ -9,6 +10,7 @@
 
 #include "apps/blocks_command.h"
 #include "apps/draw_command.h"
+#include "apps/error_report.h"
 #include "apps/merge_command.h"
 #include "apps/plot_command.h"
 #include "apps/report_command.h"
@@ -18,6 +20,7 @@
 #include "apps/validate_command.h"
 #include "apps/version.h"
 #include "blocks/standard_blocks.h"
+#include "core/base/numbers.h"
 #include "core/loader/seed.h"
 #include "core/simulator_config.h"
 
@@ -42,11 +45,22 @@ const CLI::Validator kSeed(
     },
     "");
 
+// --stop T, --step H, --timeout S: CLI11's own range check would print the range's bounds as
+// 309-digit numbers.
+const CLI::Validator kPositiveSeconds(
+    [](std::string& text) -> std::string {
+      const std::optional<double> value = ParseNumber(text);
+      if (value && *value > 0 && std::isfinite(*value)) return "";
+      return "expected a positive number of seconds, got '" + text + "'";
+    },
+    "");
+
 struct Commands {
   RunOptions run;
   std::vector<std::string> assignments;
   double stop = 0;
   double step = 0;
+  double timeout = 0;
   std::string solver;
   std::uint64_t seed = 0;
   ValidateOptions validate;
@@ -99,13 +113,20 @@ CLI::App* AddRun(CLI::App& app, Commands& c) {
       ->check(CLI::IsMember(SolverNames()));
   run->add_option("--stop", c.stop, "Replace the diagram's stop time [s]")
       ->type_name("T")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveSeconds);
   run->add_option("--step", c.step, "Replace the diagram's (first) step size [s]")
       ->type_name("H")
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveSeconds);
   run->add_option("--seed", c.seed, "Replace the diagram's random seed")
       ->type_name("N")
       ->check(kSeed);
+  run->add_option("--timeout", c.timeout,
+                  "Stop a diagram's run after S seconds of wall time, keeping what it computed "
+                  "(status \"timeout\" in metrics.json, exit code 124)")
+      ->type_name("S")
+      ->check(kPositiveSeconds);
+  run->add_flag("--csv-units", c.run.csv_units,
+                "Write units into signals.csv's header: \"time [s]\", \"y [rad/s]\"");
   run->add_flag("-q,--quiet", c.run.quiet, "Print nothing but errors");
   return run;
 }
@@ -260,6 +281,20 @@ void CollectRunSettings(const CLI::App& run, Commands& c) {
   if (run.count("--stop")) c.run.load.simulation.stop = c.stop;
   if (run.count("--step")) c.run.load.simulation.step = c.step;
   if (run.count("--seed")) c.run.load.seed = c.seed;
+  if (run.count("--timeout")) c.run.timeout_seconds = c.timeout;
+}
+
+// CLI11 reports a mistyped command as "A subcommand is required".
+std::optional<std::string> UnknownCommand(const CLI::App& app,
+                                          const std::vector<std::string>& args) {
+  if (args.empty() || args[0].empty() || args[0][0] == '-') return std::nullopt;
+  std::string names;
+  for (const CLI::App* command : app.get_subcommands({})) {
+    if (command->get_name() == args[0]) return std::nullopt;
+    names += (names.empty() ? "" : ", ") + command->get_name();
+  }
+  return "blocksim: error: unknown command '" + PrintableText(args[0]) + "' (commands: " + names +
+         "; blocksim --help describes them)";
 }
 
 }  // namespace
@@ -280,6 +315,10 @@ int RunBlocksim(const std::vector<std::string>& args, std::ostream& out, std::os
   AddSlurm(*sweep, c);
   CLI::App* merge = AddMerge(app, c);
 
+  if (const auto unknown = UnknownCommand(app, args)) {
+    err << *unknown << '\n';
+    return kExitUsage;
+  }
   std::vector<const char*> argv = {"blocksim"};
   for (const std::string& arg : args) argv.push_back(arg.c_str());
   try {
@@ -315,7 +354,7 @@ int RunBlocksim(const std::vector<std::string>& args, std::ostream& out, std::os
     }
     if (merge->parsed()) return MergeCommand(c.merge, out, err);
   } catch (const std::exception& error) {
-    err << "blocksim: error: " << error.what() << '\n';
+    err << "blocksim: error: " << PrintableText(error.what()) << '\n';
   }
   return kExitFailure;
 }

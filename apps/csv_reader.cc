@@ -1,9 +1,13 @@
 #include "apps/csv_reader.h"
 
+#include <algorithm>
 #include <fstream>
 #include <string_view>
+#include <utility>
 
+#include "apps/csv_text.h"
 #include "core/base/errors.h"
+#include "core/base/input_file.h"
 #include "core/base/numbers.h"
 
 namespace blocksim {
@@ -33,21 +37,52 @@ std::string_view Trim(std::string_view text) {
   return text.substr(first, text.find_last_not_of(" \t") - first + 1);
 }
 
+[[noreturn]] void Fail(const std::string& path, size_t line, size_t column,
+                       const std::string& message) {
+  throw Error({path + ":" + std::to_string(line) + ":" + std::to_string(column)}, message);
+}
+
+// "y [rad/s]" -> {"y", "rad/s"}; a name without a bracketed end has no unit.
+std::pair<std::string, std::string> SplitUnit(std::string_view text) {
+  const size_t open = text.rfind(" [");
+  if (open == std::string_view::npos || !text.ends_with(']')) return {std::string(text), ""};
+  return {std::string(Trim(text.substr(0, open))),
+          std::string(text.substr(open + 2, text.size() - open - 3))};
+}
+
+void ReadHeader(const CsvRecord& header, const std::string& path, size_t line_number,
+                CsvTable& table) {
+  for (size_t i = 0; i < header.fields.size(); ++i) {
+    auto [name, unit] = SplitUnit(Trim(header.fields[i]));
+    if (name.empty()) Fail(path, line_number, header.columns[i], "empty column name in the header");
+    if (std::find(table.names.begin(), table.names.end(), name) != table.names.end()) {
+      Fail(path, line_number, header.columns[i],
+           "column '" + name + "' appears twice in the header");
+    }
+    table.names.push_back(std::move(name));
+    table.units.push_back(std::move(unit));
+  }
+  table.columns.resize(table.names.size());
+}
+
 }  // namespace
 
 int CsvTable::FindColumn(const std::string& name) const {
+  const std::string_view wanted = Trim(name);
   for (size_t i = 0; i < names.size(); ++i) {
-    if (names[i] == name) return static_cast<int>(i);
+    if (names[i] == wanted || Label(i) == wanted) return static_cast<int>(i);
   }
   return -1;
 }
 
+std::string CsvTable::Label(size_t i) const {
+  return units[i].empty() ? names[i] : names[i] + " [" + units[i] + "]";
+}
+
 CsvTable ReadCsv(const std::string& path) {
+  RequireRegularFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error({path}, "cannot open file");
-  auto fail = [&](size_t line, size_t column, const std::string& message) {
-    throw Error({path + ":" + std::to_string(line) + ":" + std::to_string(column)}, message);
-  };
 
   CsvTable table;
   std::string line;
@@ -58,27 +93,20 @@ CsvTable ReadCsv(const std::string& path) {
     ++line_number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (Trim(line).empty()) {
-      if (table.names.empty()) fail(line_number, 1, "expected the header line of column names");
+      if (table.names.empty())
+        Fail(path, line_number, 1, "expected the header line of column names");
       if (!blank_seen) blank_line = line_number;
       blank_seen = true;
       continue;
     }
-    if (blank_seen) fail(blank_line, 1, "blank line inside the data");
-    const std::vector<Field> fields = SplitFields(line);
+    if (blank_seen) Fail(path, blank_line, 1, "blank line inside the data");
     if (table.names.empty()) {
-      for (const Field& field : fields) {
-        const std::string name(Trim(field.text));
-        if (name.empty()) fail(line_number, field.column, "empty column name in the header");
-        if (table.FindColumn(name) >= 0) {
-          fail(line_number, field.column, "column '" + name + "' appears twice in the header");
-        }
-        table.names.push_back(name);
-      }
-      table.columns.resize(table.names.size());
+      ReadHeader(ParseCsvRecords(line, path).front(), path, line_number, table);
       continue;
     }
+    const std::vector<Field> fields = SplitFields(line);
     if (fields.size() != table.names.size()) {
-      fail(line_number,
+      Fail(path, line_number,
            fields.size() < table.names.size() ? line.size() + 1 : fields[table.names.size()].column,
            "expected " + std::to_string(table.names.size()) + " values, found " +
                std::to_string(fields.size()));
@@ -86,7 +114,7 @@ CsvTable ReadCsv(const std::string& path) {
     for (size_t i = 0; i < fields.size(); ++i) {
       const std::optional<double> value = ParseNumber(fields[i].text);
       if (!value) {
-        fail(line_number, fields[i].column,
+        Fail(path, line_number, fields[i].column,
              "'" + std::string(Trim(fields[i].text)) + "' is not a number (column '" +
                  table.names[i] + "')");
       }

@@ -12,6 +12,7 @@ class Cursor {
 
   bool done() const { return i_ == text_.size(); }
   std::size_t line() const { return line_; }
+  std::size_t column() const { return i_ - line_start_ + 1; }
 
   // The next field, unquoted; stops at the comma or line break after it.
   std::string Field() {
@@ -70,8 +71,7 @@ class Cursor {
   }
 
   [[noreturn]] void Fail(const std::string& message) const {
-    throw Error({path_ + ":" + std::to_string(line_) + ":" + std::to_string(i_ - line_start_ + 1)},
-                message);
+    throw Error({path_ + ":" + std::to_string(line_) + ":" + std::to_string(column())}, message);
   }
 
   std::string_view text_;
@@ -96,8 +96,9 @@ std::vector<CsvRecord> ParseCsvRecords(std::string_view text, const std::string&
   Cursor cursor(text, path);
   std::vector<CsvRecord> records;
   while (!cursor.done()) {
-    CsvRecord record{cursor.line(), {}};
+    CsvRecord record{cursor.line(), {}, {}};
     do {
+      record.columns.push_back(cursor.column());
       record.fields.push_back(cursor.Field());
     } while (cursor.NextField());
     records.push_back(std::move(record));

@@ -16,6 +16,7 @@ std::string QuoteCsvField(std::string_view text);
 struct CsvRecord {
   std::size_t line = 0;  // the line it starts on, from 1
   std::vector<std::string> fields;
+  std::vector<std::size_t> columns;  // where fields[i] starts (its quote, if quoted), from 1
 };
 
 // The records of `text`, unquoted. A record ends at a line break (LF or CRLF) outside quotes; a

@@ -1,9 +1,14 @@
 #include "apps/metrics.h"
 
 #include <cmath>
+#include <cstdio>
+#include <variant>
 
 #include "apps/version.h"
 #include "core/base/atomic_file.h"
+#include "core/base/errors.h"
+#include "core/base/hash64.h"
+#include "core/loader/xml_source.h"
 
 namespace blocksim {
 namespace {
@@ -20,7 +25,10 @@ Json RunFacts(const Simulator& simulator, const RunOutcome& outcome) {
   if (!IsFixedStep(config.solver)) {
     run["rtol"] = config.rtol;
     run["atol"] = config.atol;
+    run["max_step"] = config.max_step;
   }
+  run["output_step"] = config.output_step;
+  run["event_tolerance"] = config.event_tolerance;
   run["end_time"] = simulator.time();
   const RunStats& stats = simulator.stats();
   run["steps"] = stats.steps;
@@ -29,6 +37,44 @@ Json RunFacts(const Simulator& simulator, const RunOutcome& outcome) {
   run["derivative_evaluations"] = stats.derivative_evaluations;
   run["wall_seconds"] = outcome.wall_seconds;
   return run;
+}
+
+// The file a result came from, by content: two runs with equal hashes ran the same text.
+Json ContentHash(const std::string& path) {
+  try {
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx",
+                  static_cast<unsigned long long>(Fnv1a64(XmlSource::Read(path).text())));
+    return std::string("fnv1a64:") + hex;
+  } catch (const Error&) {
+    return Json();  // removed or replaced since it was loaded
+  }
+}
+
+// Every seed a block was built with, given or derived from the run's seed.
+Json BlockSeeds(const LoadedDiagram& loaded) {
+  Json seeds = Json::object();
+  for (const BlockInstance& block : loaded.blocks) {
+    for (const auto& [name, value] : block.parameters.entries()) {
+      if (const auto* seed = std::get_if<std::uint64_t>(&value)) {
+        seeds[block.full_name + "." + name] = *seed;
+      }
+    }
+  }
+  return seeds;
+}
+
+Json Overrides(const LoadOptions& options) {
+  Json overrides = Json::object();
+  Json set = Json::object();
+  for (const auto& [name, value] : options.overrides) set[name] = value;  // the last one wins
+  overrides["set"] = std::move(set);
+  const SimulationOverrides& simulation = options.simulation;
+  if (simulation.solver) overrides["solver"] = *simulation.solver;
+  if (simulation.stop) overrides["stop"] = *simulation.stop;
+  if (simulation.step) overrides["step"] = *simulation.step;
+  if (options.seed) overrides["seed"] = *options.seed;
+  return overrides;
 }
 
 Json Indices(const CompiledModel& model, const Simulator& simulator) {
@@ -47,6 +93,14 @@ Json Indices(const CompiledModel& model, const Simulator& simulator) {
 }
 
 // Extremes ignore NaN samples; a column without a finite or infinite sample has null extremes.
+Json IndexUnits(const CompiledModel& model) {
+  Json units = Json::object();
+  for (const CompiledModel::NamedIndex& index : model.PerformanceIndices()) {
+    units[index.name] = index.slot.unit;
+  }
+  return units;
+}
+
 Json SignalSummary(const SignalLog& log, size_t column) {
   std::optional<size_t> lowest, highest;
   for (size_t row = 0; row < log.rows(); ++row) {
@@ -70,24 +124,36 @@ Json SignalSummary(const SignalLog& log, size_t column) {
 
 }  // namespace
 
-Json MetricsJson(const LoadedDiagram& loaded, const CompiledModel& model,
-                 const Simulator& simulator, const RunOutcome& outcome) {
+Json MetricsJson(const PreparedDiagram& prepared, const LoadOptions& options,
+                 const RunOutcome& outcome) {
+  const LoadedDiagram& loaded = prepared.loaded();
+  const Simulator& simulator = prepared.simulator();
   Json metrics;
   metrics["diagram"] = loaded.name;
   metrics["file"] = loaded.path;
+  metrics["content_hash"] = ContentHash(loaded.path);
   metrics["blocksim_version"] = kBlocksimVersion;
+  metrics["status"] = StatusName(outcome.status);
   metrics["seed"] = loaded.seed;
+  metrics["seeds"] = BlockSeeds(loaded);
+  metrics["overrides"] = Overrides(options);
   metrics["run"] = RunFacts(simulator, outcome);
-  metrics["indices"] = Indices(model, simulator);
+  metrics["indices"] = Indices(prepared.model(), simulator);
+  metrics["index_units"] = IndexUnits(prepared.model());
   Json signals = Json::object();
   const SignalLog& log = simulator.log();
   for (size_t column = 0; column < log.columns(); ++column) {
-    signals[log.names()[column]] = SignalSummary(log, column);
+    Json summary = {{"unit", prepared.columns()[column].unit}};
+    summary.update(SignalSummary(log, column));
+    signals[log.names()[column]] = std::move(summary);
   }
   metrics["signals"] = std::move(signals);
-  if (!outcome.error.empty()) {
+  if (outcome.status != RunStatus::kOk) {
     metrics["error"] = outcome.error;
     metrics["error_time"] = outcome.error_time ? Json(*outcome.error_time) : Json();
+    metrics["time_reached"] = simulator.time();
+    metrics["kept"] = outcome.kept;
+    metrics["stale"] = outcome.stale;
   }
   return metrics;
 }

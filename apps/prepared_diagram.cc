@@ -12,7 +12,9 @@ PreparedDiagram::PreparedDiagram(const std::string& path, const BlockRegistry& r
 PreparedDiagram::PreparedDiagram(LoadedFile file)
     : loaded_(std::move(file.loaded)),
       model_(CompileLoaded(std::move(file.diagram), loaded_)),
-      simulator_(model_, loaded_.config, loaded_.logs) {
+      simulator_(model_, loaded_.config, loaded_.logs),
+      columns_(LoggedColumns(loaded_, model_, simulator_.log())) {
+  CheckDistinctColumns(columns_, loaded_);
   CheckFigureSignals(loaded_.figures, simulator_.log().names());
 }
 

@@ -3,7 +3,9 @@
 // stops at and `run` starts from. Overrides (LoadOptions) are applied by the loader.
 
 #include <string>
+#include <vector>
 
+#include "apps/logged_columns.h"
 #include "core/block_registry.h"
 #include "core/compiled_model.h"
 #include "core/loader/loaded_diagram.h"
@@ -16,7 +18,7 @@ class PreparedDiagram {
  public:
   // Throws Error (naming file:line:column where the loader knows it) for anything that would
   // stop the diagram from running: load and compile errors, bad settings, unknown logged ports,
-  // figure lines that refer to no logged signal.
+  // figure lines that refer to no logged signal, two logged columns of one name.
   PreparedDiagram(const std::string& path, const BlockRegistry& registry,
                   const LoadOptions& options);
   PreparedDiagram(const PreparedDiagram&) = delete;
@@ -26,6 +28,8 @@ class PreparedDiagram {
   const CompiledModel& model() const { return model_; }
   Simulator& simulator() { return simulator_; }
   const Simulator& simulator() const { return simulator_; }
+  // The log's columns with their units and <signal>s.
+  const std::vector<LoggedColumn>& columns() const { return columns_; }
 
  private:
   PreparedDiagram(LoadedFile file);
@@ -33,6 +37,7 @@ class PreparedDiagram {
   LoadedDiagram loaded_;
   CompiledModel model_;
   Simulator simulator_;
+  std::vector<LoggedColumn> columns_;
 };
 
 }  // namespace blocksim

@@ -4,17 +4,23 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <set>
 
 #include "apps/error_report.h"
 #include "apps/figure_builder.h"
+#include "apps/folder_lock.h"
+#include "apps/interrupt_signals.h"
 #include "apps/metrics.h"
 #include "apps/output_directory.h"
 #include "apps/prepared_diagram.h"
 #include "apps/progress_bar.h"
+#include "apps/run_watch.h"
+#include "apps/stale_outputs.h"
 #include "apps/study_run_overrides.h"
 #include "core/base/errors.h"
+#include "core/base/numbers.h"
 #include "core/loader/study_parser.h"
 #include "core/study/study_runs.h"
 #include "renderer/render.h"
@@ -25,21 +31,28 @@ namespace {
 namespace fs = std::filesystem;
 
 RunOutcome Simulate(Simulator& simulator, const std::string& file, const std::string& name,
-                    bool progress, std::ostream& err) {
+                    bool progress, RunWatch& watch, std::ostream& err) {
   std::optional<ProgressBar> bar;
-  if (progress) {
-    bar.emplace(err, name, simulator.config().start, simulator.config().stop);
-    simulator.SetProgressCallback([&](double time) { bar->Update(time); });
-  }
+  if (progress) bar.emplace(err, name, simulator.config().start, simulator.config().stop);
+  simulator.SetProgressCallback([&](double time) {
+    watch.Check();
+    if (bar) bar->Update(time);
+  });
   RunOutcome outcome;
   const auto start = std::chrono::steady_clock::now();
+  watch.Start();
   try {
     outcome.wall_seconds = simulator.Run().wall_seconds;
     return outcome;
+  } catch (const RunStopped& stopped) {
+    outcome.status = stopped.status();
+    outcome.error = ErrorReport(stopped, file) + " at t = " + FormatNumber(simulator.time()) + " s";
   } catch (const SimulationError& error) {
+    outcome.status = RunStatus::kError;
     outcome.error = ErrorReport(error, file);
     outcome.error_time = error.time();
   } catch (const std::exception& error) {
+    outcome.status = RunStatus::kError;
     outcome.error = ErrorReport(error, file);
   }
   outcome.wall_seconds =
@@ -47,28 +60,41 @@ RunOutcome Simulate(Simulator& simulator, const std::string& file, const std::st
   return outcome;
 }
 
-// A failed run draws no figures; figures of an earlier run would contradict its metrics.json.
-void RemoveFigures(const std::vector<FigureSpec>& figures, const fs::path& dir) {
-  for (const FigureSpec& figure : figures) {
-    std::error_code ignored;
-    fs::remove(dir / figure.file, ignored);
-  }
-}
-
-void WriteOutputs(const PreparedDiagram& prepared, const RunOutcome& outcome, const fs::path& dir) {
+// signals.csv, then the figures (only of a run that finished: a figure drawn from part of a run
+// would look like the whole), then metrics.json, which says how far all of that got. A file that
+// cannot be written makes the run an error; the files this run did not write are then stale.
+RunOutcome WriteOutputs(const PreparedDiagram& prepared, RunOutcome outcome,
+                        const RunOptions& options, const fs::path& dir) {
   const Simulator& simulator = prepared.simulator();
-  simulator.log().WriteCsv((dir / "signals.csv").string());
-  WriteMetrics(MetricsJson(prepared.loaded(), prepared.model(), simulator, outcome),
-               (dir / "metrics.json").string());
-  if (!outcome.error.empty()) {
-    RemoveFigures(prepared.loaded().figures, dir);
-    return;
-  }
+  const auto write = [&](const std::string& file, const std::function<void(const fs::path&)>& how) {
+    try {
+      how(dir / file);
+      outcome.kept.push_back(file);
+    } catch (const std::exception& error) {
+      outcome.status = RunStatus::kError;
+      outcome.error = ErrorReport(error, prepared.loaded().path);
+    }
+  };
+  write("signals.csv", [&](const fs::path& path) {
+    if (options.csv_units) {
+      simulator.log().WriteCsv(path.string(), HeaderWithUnits(prepared.columns()));
+    } else {
+      simulator.log().WriteCsv(path.string());
+    }
+  });
   for (const FigureSpec& spec : prepared.loaded().figures) {
-    const fs::path path = dir / spec.file;
-    CreateOutputDirectory(path.parent_path());
-    renderer::RenderPng(BuildFigure(spec, simulator.log()), path.string());
+    if (outcome.status != RunStatus::kOk) break;
+    write(spec.file, [&](const fs::path& path) {
+      CreateOutputDirectory(path.parent_path());
+      renderer::RenderPng(BuildFigure(spec, simulator.log()), path.string());
+    });
   }
+  outcome.kept.push_back("metrics.json");
+  if (outcome.status != RunStatus::kOk) {
+    outcome.stale = FilesNotRewritten(dir, {outcome.kept.begin(), outcome.kept.end()});
+  }
+  WriteMetrics(MetricsJson(prepared, options.load, outcome), (dir / "metrics.json").string());
+  return outcome;
 }
 
 std::string Summary(const std::string& name, const Simulator& simulator, const RunOutcome& outcome,
@@ -79,9 +105,10 @@ std::string Summary(const std::string& name, const Simulator& simulator, const R
          (dir / "").string();
 }
 
-// Returns whether the diagram ran and every output was written.
-bool RunFile(const std::string& file, const RunOptions& options, const BlockRegistry& registry,
-             std::set<std::string>& names, std::ostream& out, std::ostream& err) {
+// Returns how the diagram's run ended; kError also for one that could not start.
+RunStatus RunFile(const std::string& file, const RunOptions& options, const BlockRegistry& registry,
+                  std::set<std::string>& names, RunWatch& watch, std::ostream& out,
+                  std::ostream& err) {
   try {
     PreparedDiagram prepared(file, registry, options.load);
     const std::string& name = prepared.loaded().name;
@@ -91,18 +118,20 @@ bool RunFile(const std::string& file, const RunOptions& options, const BlockRegi
     }
     const fs::path dir = fs::path(options.output_dir) / name;
     CreateOutputDirectory(dir);
-    const RunOutcome outcome =
-        Simulate(prepared.simulator(), file, name, options.progress && !options.quiet, err);
-    WriteOutputs(prepared, outcome, dir);
-    if (!outcome.error.empty()) {
+    const FolderLock lock(dir);
+    const RunOutcome outcome = WriteOutputs(
+        prepared,
+        Simulate(prepared.simulator(), file, name, options.progress && !options.quiet, watch, err),
+        options, dir);
+    if (outcome.status != RunStatus::kOk) {
       err << outcome.error << '\n';
-      return false;
+      return outcome.status;
     }
     if (!options.quiet) out << Summary(name, prepared.simulator(), outcome, dir) << '\n';
-    return true;
+    return RunStatus::kOk;
   } catch (const std::exception& error) {
     err << ErrorReport(error, file) << '\n';
-    return false;
+    return RunStatus::kError;
   }
 }
 
@@ -131,10 +160,16 @@ int RunCommand(const RunOptions& options, const BlockRegistry& registry, std::os
     }
     return RunCommand(run, registry, out, err);
   }
+  const InterruptSignals signals;
+  RunWatch watch(signals, options.timeout_seconds);
   std::set<std::string> names;
   bool ok = true;
   for (const std::string& file : options.files) {
-    ok = RunFile(file, options, registry, names, out, err) && ok;
+    const RunStatus status = RunFile(file, options, registry, names, watch, out, err);
+    // A signal also ends the runs not started yet; it may have come while files were written.
+    if (watch.signal() != 0) return InterruptSignals::ExitCode(watch.signal());
+    if (status == RunStatus::kTimeout) return kExitTimeout;
+    ok = status == RunStatus::kOk && ok;
   }
   return ok ? 0 : 1;
 }

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "apps/error_report.h"
+#include "apps/interrupt_signals.h"
 #include "apps/kept_signals.h"
 #include "apps/output_directory.h"
 #include "apps/shard_manifest.h"
 #include "apps/study_runner.h"
-#include "apps/sweep_interrupt.h"
 #include "apps/sweep_outputs.h"
 #include "apps/sweep_progress.h"
 #include "apps/sweep_report.h"
@@ -50,7 +50,7 @@ int RunWithProgress(const StudyRunner& runner, const SweepOptions& options, int 
     progress.emplace(err, results.study.name, results.range.size());
   }
   int done = 0, failed = 0;
-  const SweepInterrupt interrupt;
+  const InterruptSignals interrupt;
   SweepControl control;
   control.threads = threads;
   control.stop = [&] { return interrupt.signal() != 0; };
@@ -115,9 +115,9 @@ int Sweep(const SweepOptions& options, const BlockRegistry& registry, std::ostre
   ReportSweep(results, dir, options.quiet, out, err);
   if (!options.quiet) out << WallTimeLine(seconds, threads) << '\n';
   if (signal) {
-    err << "blocksim: interrupted by " << SignalName(signal) << ": wrote the "
+    err << "blocksim: interrupted by " << InterruptSignals::Name(signal) << ": wrote the "
         << results.records.size() << " of " << results.range.size() << " runs that finished\n";
-    return SweepInterrupt::ExitCode(signal);
+    return InterruptSignals::ExitCode(signal);
   }
   return results.failures() ? 1 : 0;
 }

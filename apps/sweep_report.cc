@@ -1,6 +1,5 @@
 #include "apps/sweep_report.h"
 
-#include <csignal>
 #include <cstdio>
 
 #include "core/study/study_runs.h"
@@ -42,12 +41,6 @@ std::string WallTimeLine(double seconds, int threads) {
   std::snprintf(text, sizeof text, "wall time %.3g s", seconds);
   if (threads == 0) return text;
   return text + (", " + std::to_string(threads) + (threads == 1 ? " thread" : " threads"));
-}
-
-std::string SignalName(int signal) {
-  if (signal == SIGINT) return "SIGINT";
-  if (signal == SIGTERM) return "SIGTERM";
-  return "signal " + std::to_string(signal);
 }
 
 }  // namespace blocksim

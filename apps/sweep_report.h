@@ -23,7 +23,4 @@ void ReportSweep(const SweepResults& results, const std::filesystem::path& dir, 
 // "wall time 6.12 s, 2 threads" (the threads left out when `threads` is 0).
 std::string WallTimeLine(double seconds, int threads);
 
-// "SIGINT", "SIGTERM", else "signal <n>".
-std::string SignalName(int signal);
-
 }  // namespace blocksim

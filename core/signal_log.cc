@@ -35,9 +35,14 @@ std::vector<double> SignalLog::Column(size_t column) const {
 }
 
 void SignalLog::WriteCsv(const std::string& path) const {
+  std::vector<std::string> header = {"time"};
+  header.insert(header.end(), names_.begin(), names_.end());
+  WriteCsv(path, header);
+}
+
+void SignalLog::WriteCsv(const std::string& path, const std::vector<std::string>& header) const {
   WriteFileAtomically(path, [&](std::ostream& out) {
-    out << "time";
-    for (const std::string& name : names_) out << ',' << name;
+    for (size_t i = 0; i < header.size(); ++i) out << (i ? "," : "") << header[i];
     out << '\n';
     // Shortest round-trip text: full precision, and independent of the locale.
     char buffer[32];

@@ -29,6 +29,8 @@ class SignalLog {
 
   // Writes "time,<names>" then the rows, through a temporary file renamed into place.
   void WriteCsv(const std::string& path) const;
+  // The same under another header: `header` names the time column, then every column.
+  void WriteCsv(const std::string& path, const std::vector<std::string>& header) const;
 
  private:
   std::vector<std::string> names_;

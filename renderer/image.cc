@@ -2,6 +2,9 @@
 
 #include <png.h>
 
+#include <cerrno>
+#include <cstring>
+
 #include "core/base/errors.h"
 
 namespace blocksim::renderer {
@@ -18,8 +21,14 @@ void WritePng(const Image& image, const std::string& path) {
   png.height = static_cast<png_uint_32>(image.height);
   png.format = PNG_FORMAT_RGB;
   // libpng's simplified writer adds no time stamp, so equal images give equal files.
+  errno = 0;
   if (!png_image_write_to_file(&png, path.c_str(), 0, rgb.data(), 0, nullptr)) {
-    const std::string message = png.message;
+    // libpng says "Write Error" for a failed fwrite; the system's reason is still in errno.
+    const int error_number = errno;
+    std::string message = png.message;
+    if (error_number != 0 && message.find(std::strerror(error_number)) == std::string::npos) {
+      message += std::string(": ") + std::strerror(error_number);
+    }
     png_image_free(&png);
     throw Error({path}, "cannot write PNG: " + message);
   }

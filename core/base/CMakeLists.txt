@@ -4,4 +4,5 @@ blocksim_library(NAME base
   SOURCES
     atomic_file.cc
     errors.cc
+    input_file.cc
     numbers.cc)

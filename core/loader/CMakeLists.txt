@@ -10,6 +10,7 @@ blocksim_library(NAME loader
     element_rules.cc
     expression.cc
     figure_parser.cc
+    output_names.cc
     parameter_scope.cc
     port_reference.cc
     seed.cc

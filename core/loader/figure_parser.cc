@@ -8,6 +8,7 @@
 #include "core/base/join_names.h"
 #include "core/base/numbers.h"
 #include "core/loader/element_rules.h"
+#include "core/loader/output_names.h"
 
 namespace blocksim {
 namespace {
@@ -162,6 +163,7 @@ FigureSpec ParseFigure(const XmlElement& element) {
   CheckChildren(element, {{"axes", true}});
   FigureSpec figure;
   figure.file = RequiredAttribute(element, "file");
+  ThrowIfProblem(element, "file", figure.file, RelativePathProblem(figure.file));
   if (!figure.file.ends_with(".png") || figure.file.size() == 4) {
     throw Error(element.origin, DescribeAttribute(element, "file") +
                                     " must name a .png file, got '" + figure.file + "'");

@@ -7,6 +7,7 @@
 #include "core/loader/element_rules.h"
 #include "core/loader/expression.h"
 #include "core/loader/figure_parser.h"
+#include "core/loader/output_names.h"
 #include "core/loader/port_reference.h"
 #include "core/loader/xml_tree.h"
 
@@ -132,9 +133,7 @@ std::vector<LogSpec> ParseLog(const XmlElement& element) {
     }
     const std::string* as = child.Find("as");
     log.request.name = as ? *as : log.request.port;
-    if (log.request.name.empty()) {
-      throw Error(child.origin, DescribeAttribute(child, "as") + " is empty");
-    }
+    if (as) ThrowIfProblem(child, "as", *as, ColumnNameProblem(*as));
     for (const LogSpec& earlier : logs) {
       if (earlier.request.name == log.request.name) {
         throw Error(child.origin, "signal name '" + log.request.name +
@@ -186,6 +185,10 @@ DiagramSpec ParseSpec(const XmlSource& source) {
   CheckAttributes(root, {"name"});
   const std::string* name = root.Find("name");
   spec.name = name ? *name : std::filesystem::path(source.path()).stem().string();
+  // A diagram's name is the folder its run writes into.
+  if (spec.kind == FileKind::kDiagram) {
+    ThrowIfProblem(root, "name", spec.name, FileNameProblem(spec.name));
+  }
   for (const XmlElement& child : root.children) {
     if (child.name == "parameters") {
       spec.parameters = ParseParameters(child, spec.kind);

@@ -9,6 +9,7 @@
 #include "core/base/join_names.h"
 #include "core/base/numbers.h"
 #include "core/loader/element_rules.h"
+#include "core/loader/output_names.h"
 #include "core/loader/xml_tree.h"
 #include "core/study/grid_values.h"
 
@@ -245,6 +246,8 @@ StudySpec ParseStudy(const XmlSource& source) {
   StudyDefinition& study = spec.definition;
   const std::string* name = root.Find("name");
   study.name = name ? *name : std::filesystem::path(source.path()).stem().string();
+  // A study's name is the folder its sweep writes into.
+  ThrowIfProblem(root, "name", study.name, FileNameProblem(study.name));
   study.diagram = DiagramPath(root, source.path());
   if (const std::string* seed = root.Find("seed")) study.seed = PlainSeed(root, "seed", *seed);
   for (const XmlElement& child : root.children) {

@@ -4,9 +4,12 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/base/input_file.h"
+
 namespace blocksim {
 
 XmlSource XmlSource::Read(const std::string& path) {
+  RequireRegularFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error({path}, "cannot open '" + path + "'");
   std::ostringstream text;

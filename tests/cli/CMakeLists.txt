@@ -11,8 +11,10 @@ blocksim_test(NAME cli_tests
     feedback_wires_test.cc
     merge_test.cc
     metrics_test.cc
+    output_safety_test.cc
     plot_test.cc
     progress_bar_test.cc
+    run_interrupt_test.cc
     run_test.cc
     runs_csv_test.cc
     slurm_script_test.cc

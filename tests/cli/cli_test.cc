@@ -57,6 +57,46 @@ TEST_F(CliErrorsTest, UsageErrorsExitWithTwo) {
   EXPECT_TRUE(FilesUnder(out_dir()).empty());
 }
 
+TEST_F(CliErrorsTest, TimesThatAreNotPositiveNumbersSaySoShortly) {
+  for (const char* option : {"--stop", "--step", "--timeout"}) {
+    for (const char* value : {"0", "abc", "-1", "inf", "nan"}) {
+      const CliResult result = RunInto(DataFile("ramp_integral.xml"), {option, value});
+      EXPECT_EQ(result.code, kExitUsage) << option << " " << value;
+      EXPECT_TRUE(Contains(
+          result.err, std::string("expected a positive number of seconds, got '") + value + "'"))
+          << result.err;
+      // CLI11's own range check printed its bounds, 2.2e-308 and 1.8e308, as 309-digit numbers.
+      EXPECT_LT(result.err.size(), 200u) << result.err;
+    }
+  }
+  EXPECT_TRUE(FilesUnder(out_dir()).empty());
+}
+
+TEST_F(CliErrorsTest, AnUnknownCommandIsNamedWithTheCommandsThereAre) {
+  const CliResult result = Cli({"simulate", DataFile("ramp_integral.xml")});
+  EXPECT_EQ(result.code, kExitUsage);
+  EXPECT_EQ(result.err,
+            "blocksim: error: unknown command 'simulate' (commands: run, validate, blocks, plot, "
+            "draw, report, sweep, merge; blocksim --help describes them)\n");
+}
+
+TEST_F(CliErrorsTest, ADirectoryGivenAsAFileSaysSo) {
+  const std::string folder = dir_.path() + "/folder";
+  std::filesystem::create_directories(folder);
+  for (const CliResult& result :
+       {RunInto(folder), Cli({"validate", folder}),
+        Cli({"plot", folder, "--y", "a", "-o", dir_.path() + "/p.png"})}) {
+    EXPECT_EQ(result.code, kExitFailure);
+    EXPECT_TRUE(
+        Contains(result.err, folder + ": error: '" + folder + "' is a directory; expected a file"))
+        << result.err;
+  }
+  const CliResult device = Cli({"validate", "/dev/zero"});  // would never end
+  EXPECT_EQ(device.code, kExitFailure);
+  EXPECT_TRUE(Contains(device.err, "is not a regular file")) << device.err;
+  EXPECT_TRUE(FilesUnder(out_dir()).empty());
+}
+
 TEST_F(CliErrorsTest, SetWithoutEqualsIsAUsageError) {
   const CliResult result = RunInto(DataFile("first_order.xml"), {"--set", "omega0"});
   EXPECT_EQ(result.code, kExitUsage);

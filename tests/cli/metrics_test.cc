@@ -3,9 +3,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "apps/version.h"
+#include "core/base/hash64.h"
 #include "tests/cli/cli_fixture.h"
 
 namespace blocksim {
@@ -26,13 +28,17 @@ class MetricsTest : public ::testing::Test {
 
 TEST_F(MetricsTest, HasTheDocumentedKeys) {
   const nlohmann::json metrics = RunRamp();
-  for (const char* key :
-       {"diagram", "file", "blocksim_version", "seed", "run", "indices", "signals"}) {
+  for (const char* key : {"diagram", "file", "content_hash", "blocksim_version", "status", "seed",
+                          "seeds", "overrides", "run", "indices", "index_units", "signals"}) {
     EXPECT_TRUE(metrics.contains(key)) << key;
   }
-  EXPECT_FALSE(metrics.contains("error"));
-  for (const char* key : {"solver", "start", "stop", "step", "end_time", "steps", "rejected_steps",
-                          "events", "derivative_evaluations", "wall_seconds"}) {
+  EXPECT_EQ(metrics["status"], "ok");
+  for (const char* key : {"error", "time_reached", "kept", "stale"}) {
+    EXPECT_FALSE(metrics.contains(key)) << key;
+  }
+  for (const char* key :
+       {"solver", "start", "stop", "step", "output_step", "event_tolerance", "end_time", "steps",
+        "rejected_steps", "events", "derivative_evaluations", "wall_seconds"}) {
     EXPECT_TRUE(metrics["run"].contains(key)) << key;
   }
   EXPECT_EQ(metrics["diagram"], "ramp_integral");
@@ -74,6 +80,45 @@ TEST_F(MetricsTest, IndexBlocksReportTheirFinalValue) {
 }
 
 TEST_F(MetricsTest, RecordsTheSeed) { EXPECT_EQ(RunRamp({"--seed", "12345"})["seed"], 12345); }
+
+TEST_F(MetricsTest, RecordsEveryOverrideAsGiven) {
+  const nlohmann::json overrides = RunRamp({"--set", "level=3", "--set", "level=4", "--stop", "0.5",
+                                            "--solver", "euler", "--seed", "7"})["overrides"];
+  EXPECT_EQ(overrides,
+            nlohmann::json::parse(
+                R"({"set": {"level": "4"}, "solver": "euler", "stop": 0.5, "seed": 7})"));
+  EXPECT_EQ(RunRamp()["overrides"], nlohmann::json::parse(R"({"set": {}})"));
+}
+
+TEST_F(MetricsTest, TheContentHashIsThatOfTheFilesBytes) {
+  char expected[32];
+  std::snprintf(expected, sizeof expected, "fnv1a64:%016llx",
+                static_cast<unsigned long long>(
+                    Fnv1a64(test_support::ReadFile(DataFile("ramp_integral.xml")))));
+  EXPECT_EQ(RunRamp()["content_hash"], expected);
+}
+
+TEST_F(MetricsTest, UnitsOfSignalsAndIndices) {
+  ASSERT_EQ(Cli({"run", DataFile("clock_units.xml"), "-o", dir_.path(), "-q"}).code, kExitOk);
+  const auto metrics =
+      nlohmann::json::parse(test_support::ReadFile(dir_.path() + "/clock_units/metrics.json"));
+  EXPECT_EQ(metrics["signals"]["t_clock"]["unit"], "s");
+  EXPECT_EQ(metrics["signals"]["c"]["unit"], "");
+  EXPECT_EQ(metrics["index_units"], nlohmann::json::parse(R"({"itae": ""})"));
+}
+
+TEST_F(MetricsTest, RecordsTheSeedOfEveryRandomBlock) {
+  // noisy_lag.xml seeds its noise through the parameter noise_seed (1, or --set).
+  const auto seeds = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"run", DataFile("noisy_lag.xml"), "-o", dir_.path(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    EXPECT_EQ(Cli(args).code, kExitOk);
+    return nlohmann::json::parse(
+        test_support::ReadFile(dir_.path() + "/noisy_lag/metrics.json"))["seeds"];
+  };
+  EXPECT_EQ(seeds({}), nlohmann::json::parse(R"({"noise.seed": 1})"));
+  EXPECT_EQ(seeds({"--set", "noise_seed=9"}), nlohmann::json::parse(R"({"noise.seed": 9})"));
+}
 
 }  // namespace
 }  // namespace blocksim

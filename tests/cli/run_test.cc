@@ -112,15 +112,16 @@ TEST_F(RunTest, CommandLineSettingsReplaceTheDiagrams) {
 }
 
 TEST_F(RunTest, AFailedRunKeepsWhatItComputedAndWritesWholeFiles) {
-  // An earlier figure of the same name must not survive next to the failed run's metrics.
+  // An earlier figure of the same name is not this run's to delete; metrics.json marks it stale.
   dir_.Write("out/blow_up/x.png", "stale");
   const CliResult result = Cli({"run", DataFile("blow_up.xml"), "-o", Out("out")});
   EXPECT_EQ(result.code, kExitFailure);
   EXPECT_EQ(result.out, "");
   EXPECT_TRUE(std::regex_search(result.err, std::regex("blow_up.*error: "))) << result.err;
-  // Only complete files, no temporary left behind, no figure.
+  // Only complete files, no temporary left behind, no new figure.
   EXPECT_EQ(FilesUnder(Out("out/blow_up")),
-            (std::vector<std::string>{"metrics.json", "signals.csv"}));
+            (std::vector<std::string>{"metrics.json", "signals.csv", "x.png"}));
+  EXPECT_EQ(test_support::ReadFile(Out("out/blow_up/x.png")), "stale");
 
   const CsvTable signals = ReadCsv(Out("out/blow_up/signals.csv"));
   ASSERT_GT(signals.rows(), 10u);
@@ -131,12 +132,59 @@ TEST_F(RunTest, AFailedRunKeepsWhatItComputedAndWritesWholeFiles) {
 
   const auto metrics =
       nlohmann::json::parse(test_support::ReadFile(Out("out/blow_up/metrics.json")));
+  EXPECT_EQ(metrics["status"], "error");
+  EXPECT_EQ(metrics["stale"], nlohmann::json({"x.png"}));
+  EXPECT_EQ(metrics["kept"], nlohmann::json({"signals.csv", "metrics.json"}));
+  EXPECT_EQ(metrics["time_reached"], metrics["run"]["end_time"]);
   ASSERT_TRUE(metrics.contains("error"));
   EXPECT_NE(metrics["error"].get<std::string>().find("error: "), std::string::npos);
   ASSERT_TRUE(metrics["error_time"].is_number());
   EXPECT_GT(metrics["error_time"].get<double>(), 0.9);
   EXPECT_LE(metrics["error_time"].get<double>(), 1.1);
   EXPECT_GT(metrics["run"]["steps"].get<long>(), 10);
+}
+
+TEST_F(RunTest, CsvUnitsPutsEachColumnsUnitIntoTheHeader) {
+  const std::string diagram = DataFile("clock_units.xml");
+  ASSERT_EQ(Cli({"run", diagram, "-o", Out("plain"), "-q"}).code, kExitOk);
+  ASSERT_EQ(Cli({"run", diagram, "-o", Out("units"), "-q", "--csv-units"}).code, kExitOk);
+  EXPECT_EQ(test_support::ReadFile(Out("plain/clock_units/signals.csv")),
+            "time,t_clock,c\n0,0,3\n0.01,0.01,3\n0.02,0.02,3\n");
+  EXPECT_EQ(test_support::ReadFile(Out("units/clock_units/signals.csv")),
+            "time [s],t_clock [s],c\n0,0,3\n0.01,0.01,3\n0.02,0.02,3\n");
+  // blocksim's own reader takes the unit apart again.
+  const CsvTable table = ReadCsv(Out("units/clock_units/signals.csv"));
+  EXPECT_EQ(table.names, (std::vector<std::string>{"time", "t_clock", "c"}));
+  EXPECT_EQ(table.units, (std::vector<std::string>{"s", "s", ""}));
+}
+
+TEST_F(RunTest, ALogNameThatClashesWithAVectorsColumnIsRefusedByValidate) {
+  // Mux's y is a vector, logged as y[0] and y[1]; a scalar logged as "y[1]" would repeat one.
+  const std::string diagram = dir_.Write("clash.xml", R"(<diagram name="clash">
+  <simulation solver="euler" stop="0.02" step="0.01"/>
+  <blocks>
+    <block name="a" type="Constant" value="1"/>
+    <block name="m" type="Mux"/>
+  </blocks>
+  <connections>
+    <connect from="a.y" to="m.u1"/>
+    <connect from="a.y" to="m.u2"/>
+  </connections>
+  <log>
+    <signal port="m.y" as="y"/>
+    <signal port="a.y" as="y[1]"/>
+  </log>
+</diagram>)");
+  const CliResult result = Cli({"validate", diagram});
+  EXPECT_EQ(result.code, kExitFailure);
+  EXPECT_NE(result.err.find(diagram +
+                            ":13:5: error: signal column 'y[1]' is also a column of "
+                            "the signal 'y' logged at " +
+                            diagram + ":12:5"),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(Cli({"run", diagram, "-o", Out("out"), "-q"}).code, kExitFailure);
+  EXPECT_FALSE(std::filesystem::exists(Out("out")));
 }
 
 }  // namespace

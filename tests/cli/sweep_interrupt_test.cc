@@ -2,16 +2,14 @@
 // flight, writes those that finished, marked as interrupted, and exits as a shell expects of a
 // process ended by the signal (128 + its number).
 
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <csignal>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "tests/cli/child_process.h"
 #include "tests/cli/cli_fixture.h"
 
 namespace blocksim {
@@ -45,29 +43,12 @@ class SweepInterruptTest : public ::testing::Test {
   // Runs `blocksim args...`, sends it `signal` after a second (long after it has installed its
   // handlers, long before 500 runs are done), and returns its exit code.
   int RunAndSignal(const std::vector<std::string>& args, int signal) {
-    std::vector<std::string> words = {BLOCKSIM_EXE};
-    words.insert(words.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (std::string& word : words) argv.push_back(word.data());
-    argv.push_back(nullptr);
-    const std::string out = dir_.path() + "/stdout", err = dir_.path() + "/stderr";
-    const pid_t pid = fork();
-    if (pid == 0) {  // only async-signal-safe calls until exec
-      const int out_fd = open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int err_fd = open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      dup2(out_fd, STDOUT_FILENO);
-      dup2(err_fd, STDERR_FILENO);
-      execv(argv[0], argv.data());
-      _exit(127);
-    }
-    EXPECT_GT(pid, 0);
+    BlocksimProcess sweep(args, dir_.path() + "/stdout", dir_.path() + "/stderr");
     std::this_thread::sleep_for(std::chrono::seconds(1));
-    kill(pid, signal);
-    int status = 0;
-    waitpid(pid, &status, 0);
-    EXPECT_TRUE(WIFEXITED(status)) << "ended by signal " << WTERMSIG(status);
-    err_ = test_support::ReadFile(err);
-    return WEXITSTATUS(status);
+    sweep.Signal(signal);
+    const int code = sweep.Wait();
+    err_ = test_support::ReadFile(dir_.path() + "/stderr");
+    return code;
   }
 
   size_t Rows(const std::string& runs_csv) const {

@@ -74,7 +74,39 @@ TEST(AtomicFile, AnUnwritableDirectoryIsAnErrorNamingThePath) {
     FAIL() << "expected an error";
   } catch (const Error& error) {
     EXPECT_NE(std::string(error.what()).find("/nonexistent-dir/x.csv"), std::string::npos);
+    EXPECT_NE(std::string(error.what()).find("No such file or directory"), std::string::npos);
   }
+}
+
+TEST(AtomicFile, WhatIsAtTheTemporaryNameIsNeitherWrittenThroughNorRemoved) {
+  const std::string dir = ::testing::TempDir() + "/planted";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string path = dir + "/result.csv";
+  const std::string victim = dir + "/victim.txt";
+  { std::ofstream(victim) << "precious"; }
+  std::filesystem::create_symlink(victim, TemporaryPath(path, 0));
+  { std::ofstream(TemporaryPath(path, 1)) << "someone else's"; }
+  WriteFileAtomically(path, [](std::ostream& out) { out << "result"; });
+  EXPECT_EQ(test_support::ReadFile(path), "result");
+  EXPECT_EQ(test_support::ReadFile(victim), "precious");
+  EXPECT_TRUE(std::filesystem::is_symlink(TemporaryPath(path, 0)));
+  EXPECT_EQ(test_support::ReadFile(TemporaryPath(path, 1)), "someone else's");
+  EXPECT_FALSE(std::filesystem::exists(TemporaryPath(path, 2)));  // used, then renamed
+}
+
+TEST(AtomicFile, AWritersErrorAboutTheTemporaryFileNamesTheResult) {
+  const std::string path = ::testing::TempDir() + "/via.png";
+  try {
+    WriteFileAtomicallyVia(path, [](const std::string& temp_path) {
+      throw Error({temp_path}, "cannot write PNG: No space left on device");
+    });
+    FAIL() << "expected an error";
+  } catch (const Error& error) {
+    EXPECT_EQ(std::string(error.what()),
+              path + ": error: cannot write PNG: No space left on device");
+  }
+  EXPECT_FALSE(std::filesystem::exists(TemporaryPath(path, 0)));
 }
 
 }  // namespace

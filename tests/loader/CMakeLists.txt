@@ -8,6 +8,7 @@ blocksim_test(NAME loader_tests
     loader_test.cc
     loader_test_util.cc
     model_test.cc
+    output_names_test.cc
     round_trip_test.cc
     schema_test.cc
     seed_test.cc

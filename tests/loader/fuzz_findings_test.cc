@@ -74,8 +74,9 @@ TEST_F(FuzzFindingsTest, AllowedReferencesAndCommentsStillLoad) {
   const std::string path =
       files_.Write("d.xml",
                    "<!-- &#0; in a comment is no reference -->\n"
-                   "<diagram name=\"a&#x42;&#67;&#9;d\"><?pi &#1;?></diagram>");
-  EXPECT_EQ(Load(path).loaded.name, "aBC\td");
+                   "<diagram name=\"a&#x42;&#67;&#32;d\"><?pi &#1;?></diagram>");
+  // (A &#9; would be read too, but a tab is no part of a name: output_names_test.cc.)
+  EXPECT_EQ(Load(path).loaded.name, "aBC d");
 }
 
 TEST_F(FuzzFindingsTest, FigureLimitsAreCheckedBeforeTheRun) {

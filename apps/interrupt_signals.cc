@@ -1,4 +1,4 @@
-#include "apps/sweep_interrupt.h"
+#include "apps/interrupt_signals.h"
 
 #include <atomic>
 #include <csignal>
@@ -21,7 +21,7 @@ void OnSignal(int signal) {
 
 }  // namespace
 
-SweepInterrupt::SweepInterrupt() {
+InterruptSignals::InterruptSignals() {
   received.store(0);
   struct sigaction action {};
   action.sa_handler = OnSignal;
@@ -30,10 +30,16 @@ SweepInterrupt::SweepInterrupt() {
   for (size_t i = 0; i < std::size(kSignals); ++i) sigaction(kSignals[i], &action, &previous[i]);
 }
 
-SweepInterrupt::~SweepInterrupt() {
+InterruptSignals::~InterruptSignals() {
   for (size_t i = 0; i < std::size(kSignals); ++i) sigaction(kSignals[i], &previous[i], nullptr);
 }
 
-int SweepInterrupt::signal() const { return received.load(); }
+int InterruptSignals::signal() const { return received.load(); }
+
+std::string InterruptSignals::Name(int signal) {
+  if (signal == SIGINT) return "SIGINT";
+  if (signal == SIGTERM) return "SIGTERM";
+  return "signal " + std::to_string(signal);
+}
 
 }  // namespace blocksim
