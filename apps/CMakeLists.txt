@@ -67,6 +67,8 @@ install(TARGETS blocksim)
 # Regenerates docs/blocks.md from the block registry (the cli tests fail when it is stale).
 add_custom_target(blocks_doc
   COMMAND blocksim blocks --markdown > ${PROJECT_SOURCE_DIR}/docs/blocks.md
+  # From the source tree, where FromFile's example file is.
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   DEPENDS blocksim
   COMMENT "Writing docs/blocks.md"
   VERBATIM)

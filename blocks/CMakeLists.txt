@@ -45,4 +45,30 @@ blocksim_library(NAME blocks
     sources/sine.cc
     sources/step.cc
     standard_blocks.cc
-  DEPS blocksim::core)
+    # The first-hour library (issue 11): function, nonlinear and routing, table, delay and
+    # source blocks.
+    math/abs.cc
+    math/fcn.cc
+    math/math_function.cc
+    math/min_max.cc
+    math/transport_delay.cc
+    nonlinear/backlash.cc
+    nonlinear/compare.cc
+    nonlinear/dead_zone.cc
+    nonlinear/logical_operator.cc
+    nonlinear/quantizer.cc
+    nonlinear/rate_limiter.cc
+    nonlinear/relay.cc
+    nonlinear/switch.cc
+    sources/chirp.cc
+    sources/from_file.cc
+    sources/pulse.cc
+    sources/signal.cc
+    sources/time_table_source.cc
+    sources/uniform_noise.cc
+    tables/breakpoints.cc
+    tables/csv_table.cc
+    tables/lookup_1d.cc
+    tables/lookup_2d.cc
+  DEPS blocksim::core
+  PRIVATE_DEPS PkgConfig::MUPARSER)

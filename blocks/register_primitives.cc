@@ -16,6 +16,27 @@
 #include "blocks/sources/sine.h"
 #include "blocks/sources/step.h"
 #include "blocks/standard_blocks.h"
+// The first-hour library (issue 11).
+#include "blocks/math/abs.h"
+#include "blocks/math/fcn.h"
+#include "blocks/math/math_function.h"
+#include "blocks/math/min_max.h"
+#include "blocks/math/transport_delay.h"
+#include "blocks/nonlinear/backlash.h"
+#include "blocks/nonlinear/compare.h"
+#include "blocks/nonlinear/dead_zone.h"
+#include "blocks/nonlinear/logical_operator.h"
+#include "blocks/nonlinear/quantizer.h"
+#include "blocks/nonlinear/rate_limiter.h"
+#include "blocks/nonlinear/relay.h"
+#include "blocks/nonlinear/switch.h"
+#include "blocks/sources/chirp.h"
+#include "blocks/sources/from_file.h"
+#include "blocks/sources/pulse.h"
+#include "blocks/sources/signal.h"
+#include "blocks/sources/uniform_noise.h"
+#include "blocks/tables/lookup_1d.h"
+#include "blocks/tables/lookup_2d.h"
 
 namespace blocksim {
 
@@ -37,6 +58,27 @@ void RegisterPrimitiveBlocks(BlockRegistry& registry) {
   registry.Add(Saturation::Describe());
   registry.Add(Sign::Describe());
   registry.Add(ZeroOrderHold::Describe());
+  // The first-hour library (issue 11).
+  registry.Add(Pulse::Describe());
+  registry.Add(Chirp::Describe());
+  registry.Add(UniformNoise::Describe());
+  registry.Add(Signal::Describe());
+  registry.Add(FromFile::Describe());
+  registry.Add(Fcn::Describe());
+  registry.Add(MathFunction::Describe());
+  registry.Add(Abs::Describe());
+  registry.Add(MinMax::Describe());
+  registry.Add(TransportDelay::Describe());
+  registry.Add(Switch::Describe());
+  registry.Add(Relay::Describe());
+  registry.Add(DeadZone::Describe());
+  registry.Add(RateLimiter::Describe());
+  registry.Add(Backlash::Describe());
+  registry.Add(Quantizer::Describe());
+  registry.Add(Compare::Describe());
+  registry.Add(LogicalOperator::Describe());
+  registry.Add(Lookup1D::Describe());
+  registry.Add(Lookup2D::Describe());
 }
 
 }  // namespace blocksim

@@ -40,6 +40,8 @@ void Block::CalcDerivatives(const Context&, VectorRef) const {}
 void Block::CalcDiscreteUpdate(const Context&, VectorRef) const {}
 void Block::CalcZeroCrossings(const Context&, VectorRef) const {}
 double Block::NextTimeEvent(double) const { return kNever; }
+std::unique_ptr<Workspace> Block::MakeWorkspace() const { return nullptr; }
+bool Block::AdvanceMajorStep(const Context&) const { return false; }
 
 int Block::DeclareInput(std::string name, int width, std::string unit) {
   if (width < 1) throw std::logic_error("input '" + name + "' needs a width of at least 1");

@@ -3,8 +3,14 @@
 // parameters): it declares its ports, states and zero crossings once, in its constructor, and
 // its Calc* methods are const. Everything that changes during a run lives in the declared state,
 // so adaptive solvers may evaluate a block at trial points and throw them away.
+//
+// A block that must remember more than a state vector can hold (a transport delay's input
+// history, a relay's side, a compiled expression's variables) asks for a workspace: the engine
+// makes one per block per run, passes it through the context, and lets the block change what it
+// remembers only in AdvanceMajorStep, at accepted major steps, never at trial points.
 
 #include <limits>
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,6 +20,13 @@
 #include "core/port.h"
 
 namespace blocksim {
+
+// A run's private memory for one block (see above). Reset returns it to the run's start.
+class Workspace {
+ public:
+  virtual ~Workspace() = default;
+  virtual void Reset() {}
+};
 
 class Block {
  public:
@@ -59,6 +72,14 @@ class Block {
   // The first time strictly after `time` at which the block switches by itself (a step's switch
   // time), so that a major step lands on it; infinity when there is none.
   virtual double NextTimeEvent(double time) const;
+
+  // This block's workspace for one run, or nullptr when it needs none (most blocks).
+  virtual std::unique_ptr<Workspace> MakeWorkspace() const;
+
+  // Called at every major step's time with the inputs settled, before the discrete updates are
+  // committed; the only place a block may change its workspace. Returns whether the block's
+  // outputs changed (the engine then evaluates outputs again and restarts the solver).
+  virtual bool AdvanceMajorStep(const Context& context) const;
 
  protected:
   explicit Block(std::string type) : type_(std::move(type)) {}

@@ -36,7 +36,10 @@ std::string NamesOf(const Block& block, const std::vector<bool>& inputs) {
 
 }  // namespace
 
-BlockHarness::BlockHarness(const Block& block) : block_(block), context_(&buffers_, &slots_) {
+BlockHarness::BlockHarness(const Block& block)
+    : block_(block),
+      workspace_(block.MakeWorkspace()),
+      context_(&buffers_, &slots_, workspace_.get()) {
   int offset = 0;
   for (int i = 0; i < block.num_inputs(); ++i) {
     slots_.input_offset.push_back(offset);
@@ -56,6 +59,8 @@ BlockHarness::BlockHarness(const Block& block) : block_(block), context_(&buffer
   buffers_.discrete = discrete_.data();
   buffers_.modes = modes_.data();
 }
+
+bool BlockHarness::AdvanceMajorStep() { return block_.AdvanceMajorStep(context_); }
 
 BlockHarness& BlockHarness::SetChecked(bool checked) {
   checked_ = checked;
@@ -134,7 +139,7 @@ Eigen::VectorXd BlockHarness::Output(int port) const {
   RequireFiniteInputs(unread);
   EvaluationBuffers buffers = buffers_;
   buffers.signals = signals.data();
-  const Context context(&buffers, &slots_);
+  const Context context(&buffers, &slots_, workspace_.get());
   Eigen::VectorXd y = Eigen::VectorXd::Constant(output.width, kNaN);
   block_.CalcOutput(port, context, VectorRef(y.data(), y.size()));
   RequireComputed(block_, y, false, "output '" + output.name + "'",

@@ -12,6 +12,7 @@
 // finite, so that a NaN can only come from the block. A failed check throws std::logic_error
 // naming the block type and what it got wrong.
 
+#include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -46,6 +47,9 @@ class BlockHarness {
   Eigen::VectorXd Derivatives() const;
   Eigen::VectorXd DiscreteUpdate() const;
   Eigen::VectorXd ZeroCrossings() const;
+  // Advances the block's workspace as the engine does at a major step, at the current point;
+  // returns whether the block's outputs changed.
+  bool AdvanceMajorStep();
 
  private:
   using Calc = void (Block::*)(const Context&, VectorRef) const;
@@ -69,6 +73,7 @@ class BlockHarness {
   std::vector<double> modes_;
   BlockSlots slots_;
   EvaluationBuffers buffers_;
+  std::unique_ptr<Workspace> workspace_;
   Context context_;
 };
 

@@ -26,6 +26,8 @@ const char* ToString(BlockCategory category) {
       return "math";
     case BlockCategory::kNonlinear:
       return "nonlinear";
+    case BlockCategory::kTables:
+      return "tables";
     case BlockCategory::kDiscrete:
       return "discrete";
     case BlockCategory::kAdrc:
@@ -40,9 +42,9 @@ const char* ToString(BlockCategory category) {
 
 const std::vector<BlockCategory>& AllBlockCategories() {
   static const std::vector<BlockCategory> all = {
-      BlockCategory::kSources,  BlockCategory::kMath, BlockCategory::kNonlinear,
-      BlockCategory::kDiscrete, BlockCategory::kAdrc, BlockCategory::kPlants,
-      BlockCategory::kIndices};
+      BlockCategory::kSources, BlockCategory::kMath,     BlockCategory::kNonlinear,
+      BlockCategory::kTables,  BlockCategory::kDiscrete, BlockCategory::kAdrc,
+      BlockCategory::kPlants,  BlockCategory::kIndices};
   return all;
 }
 

@@ -14,7 +14,16 @@
 namespace blocksim {
 
 // The theme a block belongs to; each has a folder of blocks/ of the same name.
-enum class BlockCategory { kSources, kMath, kNonlinear, kDiscrete, kAdrc, kPlants, kIndices };
+enum class BlockCategory {
+  kSources,
+  kMath,
+  kNonlinear,
+  kTables,
+  kDiscrete,
+  kAdrc,
+  kPlants,
+  kIndices
+};
 
 // "sources", "math", ...: the folder name, as listings and docs show it.
 const char* ToString(BlockCategory category);

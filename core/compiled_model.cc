@@ -178,6 +178,14 @@ bool CompiledModel::UpdateDiscreteStates(RunState& state) const {
   return true;
 }
 
+bool CompiledModel::AdvanceWorkspaces(RunState& state) const {
+  bool changed = false;
+  for (int index : state.workspace_leaves()) {
+    changed = state.block(index).AdvanceMajorStep(state.context(index)) || changed;
+  }
+  return changed;
+}
+
 double CompiledModel::NextScheduledTime(const RunState& state, double time) const {
   double next = kNever;
   for (int index : sampled_leaves_) {

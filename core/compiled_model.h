@@ -87,6 +87,9 @@ class CompiledModel {
   // Updates the discrete state of the blocks with a sample hit at the state's time. Requires
   // EvaluateOutputs() at the same point. Returns whether any block was updated.
   bool UpdateDiscreteStates(RunState& state) const;
+  // Lets every block with a workspace advance it at a major step (Block::AdvanceMajorStep).
+  // Requires EvaluateOutputs() at the same point. Returns whether any block's outputs changed.
+  bool AdvanceWorkspaces(RunState& state) const;
   // The earliest sample hit or block time event strictly after `time`.
   double NextScheduledTime(const RunState& state, double time) const;
 

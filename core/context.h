@@ -29,10 +29,12 @@ struct BlockSlots {
   int mode_offset = 0;
 };
 
+class Workspace;
+
 class Context {
  public:
-  Context(const EvaluationBuffers* buffers, const BlockSlots* slots)
-      : buffers_(buffers), slots_(slots) {}
+  Context(const EvaluationBuffers* buffers, const BlockSlots* slots, Workspace* workspace = nullptr)
+      : buffers_(buffers), slots_(slots), workspace_(workspace) {}
 
   double time() const { return buffers_->time; }
 
@@ -57,9 +59,16 @@ class Context {
   // discontinuity to the located crossing.
   double mode(int index) const { return buffers_->modes[slots_->mode_offset + index]; }
 
+  // The block's workspace for this run (block.h), as the type its MakeWorkspace made.
+  template <class W>
+  W& workspace() const {
+    return static_cast<W&>(*workspace_);
+  }
+
  private:
   const EvaluationBuffers* buffers_;
   const BlockSlots* slots_;
+  Workspace* workspace_;
 };
 
 }  // namespace blocksim

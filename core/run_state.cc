@@ -51,10 +51,12 @@ RunState::RunState(const CompiledModel& model)
       signals_(model.signal_size(), 0.0),
       discrete_(xd0_),
       discrete_next_(xd0_),
-      modes_(model.num_zero_crossings(), 0.0) {
+      modes_(model.num_zero_crossings(), 0.0),
+      workspaces_(model.num_blocks()),
+      contexts_(model.num_blocks(), Context(nullptr, nullptr)) {
   for (int leaf = 0; leaf < model.num_blocks(); ++leaf) {
     blocks_.push_back(&model.block(leaf));
-    contexts_.emplace_back(buffers_.get(), &model.slots(leaf));
+    MakeContext(leaf);
   }
   buffers_->signals = signals_.data();
   buffers_->discrete = discrete_.data();
@@ -70,6 +72,7 @@ void RunState::Reset() {
   std::copy(xd0_.begin(), xd0_.end(), discrete_.begin());
   std::fill(modes_.begin(), modes_.end(), 0.0);
   std::fill(signals_.begin(), signals_.end(), 0.0);
+  for (int leaf : workspace_leaves_) workspaces_[leaf]->Reset();
   buffers_->time = 0;
   buffers_->continuous = x0_.data();
 }
@@ -128,6 +131,7 @@ void RunState::ClearParameters() {
     tuned_[leaf].reset();
     tuned_parameters_[leaf] = {};
     blocks_[leaf] = &model_->block(leaf);
+    MakeContext(leaf);
   }
   x0_ = model_->continuous_initial_state();
   xd0_ = model_->discrete_initial_state();
@@ -143,6 +147,16 @@ void RunState::Install(int leaf, std::unique_ptr<Block> block, Parameters parame
   blocks_[leaf] = block.get();
   tuned_[leaf] = std::move(block);
   tuned_parameters_[leaf] = std::move(parameters);
+  MakeContext(leaf);
+}
+
+void RunState::MakeContext(int leaf) {
+  workspaces_[leaf] = blocks_[leaf]->MakeWorkspace();
+  contexts_[leaf] = Context(buffers_.get(), &model_->slots(leaf), workspaces_[leaf].get());
+  workspace_leaves_.clear();
+  for (int i = 0; i < model_->num_blocks(); ++i) {
+    if (workspaces_[i]) workspace_leaves_.push_back(i);
+  }
 }
 
 }  // namespace blocksim

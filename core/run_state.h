@@ -1,7 +1,8 @@
 #pragma once
 // Everything one run of a compiled model changes: the signal buffer, the discrete states, the
-// modes of the zero crossings, the blocks' contexts, and the blocks rebuilt with this run's
-// values of tunable parameters. Each simulator owns one; the compiled model it reads is shared.
+// modes of the zero crossings, the blocks' workspaces and contexts, and the blocks rebuilt with
+// this run's values of tunable parameters. Each simulator owns one; the compiled model it reads is
+// shared.
 //
 // Tuning rebuilds a leaf from its recipe (block_recipe.h) with the new value and keeps it only
 // if it has the compiled block's shape (ports, widths, states, zero crossings), so the compiled
@@ -27,7 +28,8 @@ class RunState {
 
   const CompiledModel& model() const { return *model_; }
 
-  // Back to the initial state: initial discrete states, modes 0, signals 0. Tuned parameters stay.
+  // Back to the initial state: initial discrete states, modes 0, signals 0, workspaces reset.
+  // Tuned parameters stay.
   void Reset();
 
   // Sets tunable parameter `parameter` of leaf `block` (its full name, "ctrl/eso") for this run.
@@ -49,6 +51,8 @@ class RunState {
   // --- The buffers the compiled model evaluates into. ---
   EvaluationBuffers& buffers() { return *buffers_; }
   const Context& context(int leaf) const { return contexts_[leaf]; }
+  // The leaves that have a workspace (Block::MakeWorkspace), in leaf order.
+  const std::vector<int>& workspace_leaves() const { return workspace_leaves_; }
   const std::vector<double>& signals() const { return signals_; }
   double* signal_data() { return signals_.data(); }
   std::vector<double>& discrete_state() { return discrete_; }
@@ -58,6 +62,8 @@ class RunState {
 
  private:
   void Install(int leaf, std::unique_ptr<Block> block, Parameters parameters);
+  // The context of `leaf` over a fresh workspace of its current block.
+  void MakeContext(int leaf);
 
   const CompiledModel* model_;
   std::vector<const Block*> blocks_;
@@ -71,6 +77,8 @@ class RunState {
   std::vector<double> modes_;
   // On the heap so that the contexts' pointers to it survive moves of the run state.
   std::unique_ptr<EvaluationBuffers> buffers_ = std::make_unique<EvaluationBuffers>();
+  std::vector<std::unique_ptr<Workspace>> workspaces_;  // per leaf; null for most
+  std::vector<int> workspace_leaves_;
   std::vector<Context> contexts_;
 };
 

@@ -105,29 +105,41 @@ void Simulator::Evaluate(double time, const std::vector<double>& state) {
 
 // Step 4 of the loop: at a major step's time, outputs with the held discrete states and modes,
 // then the discrete updates of blocks with a sample hit, then new modes from the zero-crossing
-// functions, each followed by outputs again if it changed anything. Returns whether the
-// right-hand side changed (the stepper must then restart).
+// functions, then the blocks' workspaces advanced, each followed by outputs again if it changed
+// anything. Returns whether the right-hand side changed (the stepper must then restart).
 bool Simulator::SettleAt(double time) {
   Evaluate(time, x_);
   bool changed = model_.UpdateDiscreteStates(run_);
   if (changed) model_.EvaluateOutputs(run_);
-  if (model_.num_zero_crossings() > 0) {
-    model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
-    bool modes_changed = false;
-    std::vector<double>& modes = run_.modes();
-    for (size_t i = 0; i < modes.size(); ++i) {
-      // A function that re-crossed at once after its last switch is sliding along its surface:
-      // neither side holds, so it takes the middle value (sgn 0) until a step ends uncut.
-      const double mode = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
-      if (mode != modes[i]) {
-        modes[i] = mode;
-        modes_changed = true;
-      }
-    }
-    if (modes_changed) model_.EvaluateOutputs(run_);
-    changed = changed || modes_changed;
+  changed = SettleModes() || changed;
+  // The workspaces advance last, with every input settled at this time; what they change can
+  // move a crossing function (a relay watches the other threshold), so the modes settle again.
+  if (model_.AdvanceWorkspaces(run_)) {
+    model_.EvaluateOutputs(run_);
+    SettleModes();
+    changed = true;
   }
   return changed;
+}
+
+// New modes from the zero-crossing functions at the current point, and outputs again if any
+// changed; returns whether any did.
+bool Simulator::SettleModes() {
+  if (model_.num_zero_crossings() == 0) return false;
+  model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
+  bool modes_changed = false;
+  std::vector<double>& modes = run_.modes();
+  for (size_t i = 0; i < modes.size(); ++i) {
+    // A function that re-crossed at once after its last switch is sliding along its surface:
+    // neither side holds, so it takes the middle value (sgn 0) until a step ends uncut.
+    const double mode = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
+    if (mode != modes[i]) {
+      modes[i] = mode;
+      modes_changed = true;
+    }
+  }
+  if (modes_changed) model_.EvaluateOutputs(run_);
+  return modes_changed;
 }
 
 // With the functions evaluated at a point of the current step: has any of them reached the side

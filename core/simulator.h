@@ -6,8 +6,9 @@
 //   2. if a zero-crossing function changed sign against its mode, locate the crossing to
 //      event_tolerance on the step's interpolant and cut the step there;
 //   3. log output-grid points inside the step from the interpolant;
-//   4. at the new t: outputs, discrete updates of blocks with a hit, new modes, outputs again,
-//      check every state and signal is finite, log the major step.
+//   4. at the new t: outputs, discrete updates of blocks with a hit, new modes, the blocks'
+//      workspaces advanced, outputs again, check every state and signal is finite, log the
+//      major step.
 
 #include <functional>
 #include <memory>
@@ -66,6 +67,7 @@ class Simulator {
   void Evaluate(double time, const std::vector<double>& state);
   static void EvaluateRightHandSide(void* simulator, const double* x, double* dxdt, double t);
   bool SettleAt(double time);
+  bool SettleModes();
   bool AnyCrossed() const;
   double LocateCrossing(double from, double to);
   void RecordGridPointsBefore(double time);

@@ -1,5 +1,6 @@
 #include "blocks/nonlinear/saturation.h"
 
+#include "blocks/nonlinear/band.h"
 #include "core/base/numbers.h"
 #include "core/parameter_rule.h"
 
@@ -40,19 +41,13 @@ BlockType Saturation::Describe() {
 void Saturation::CalcOutput(int, const Context& context, VectorRef output) const {
   const ConstVectorRef u = context.input(u_);
   for (Eigen::Index i = 0; i < u.size(); ++i) {
-    const int k = static_cast<int>(2 * i);
-    output[i] = context.mode(k) > 0       ? settings_.upper
-                : context.mode(k + 1) < 0 ? settings_.lower
-                                          : u[i];
+    const int side = BandSide(context, i);
+    output[i] = side > 0 ? settings_.upper : side < 0 ? settings_.lower : u[i];
   }
 }
 
 void Saturation::CalcZeroCrossings(const Context& context, VectorRef functions) const {
-  const ConstVectorRef u = context.input(u_);
-  for (Eigen::Index i = 0; i < u.size(); ++i) {
-    functions[2 * i] = u[i] - settings_.upper;
-    functions[2 * i + 1] = u[i] - settings_.lower;
-  }
+  CalcBandCrossings(context.input(u_), settings_.lower, settings_.upper, functions);
 }
 
 }  // namespace blocksim

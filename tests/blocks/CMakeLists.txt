@@ -1,4 +1,4 @@
-foreach(area primitives adrc)
+foreach(area primitives adrc library)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,39 @@
+#pragma once
+// DeadZone: zero output inside [lower, upper], the input's excess outside it.
+//
+//   y = u - upper   if u > upper
+//   y = u - lower   if u < lower
+//   y = 0           otherwise
+//
+// As in Saturation, each element has the zero crossings g_(2i) = u_i - upper and
+// g_(2i+1) = u_i - lower and the branch follows their held modes, so the slope change is
+// located rather than stepped over.
+//
+// Ports: input u (width n) -> output y (width n; feedthrough from u).
+
+#include "core/block.h"
+#include "core/block_type.h"
+
+namespace blocksim {
+
+// Requires lower < upper.
+struct DeadZoneSettings {
+  double lower = -0.5;
+  double upper = 0.5;
+  int width = 1;  // n
+};
+
+class DeadZone final : public Block {
+ public:
+  explicit DeadZone(const DeadZoneSettings& settings);
+  static BlockType Describe();
+
+  void CalcOutput(int port, const Context& context, VectorRef output) const override;
+  void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
+
+ private:
+  DeadZoneSettings settings_;
+  int u_;
+};
+
+}  // namespace blocksim
