@@ -6,11 +6,11 @@ namespace {
 const ParameterTable<CompareSettings>& Table() {
   using S = CompareSettings;
   static const ParameterTable<S> table(
-      "Compare",
-      {Field("relation", &S::relation, "", "how u compares with the constant where y is 1")
-           .Rule(OneOf({"==", "!=", "<", "<=", ">", ">="})),
-       Field("constant", &S::constant, "", "the value u is compared with"),
-       Field("width", &S::width, "", "the width of u and y").Rule(AtLeast(1))});
+      "Compare", {Field("relation", &S::relation, "",
+                        "how u compares with the constant where y is 1 (XML writes < as &lt;)")
+                      .Rule(OneOf({"==", "!=", "<", "<=", ">", ">="})),
+                  Field("constant", &S::constant, "", "the value u is compared with"),
+                  Field("width", &S::width, "", "the width of u and y").Rule(AtLeast(1))});
   return table;
 }
 

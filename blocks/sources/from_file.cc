@@ -9,8 +9,9 @@ const ParameterTable<FromFileSettings>& Table() {
   using S = FromFileSettings;
   static const ParameterTable<S> table(
       "FromFile",
-      {Field("file", &S::file, "", "the CSV file: time, then one column per element of y")
-           .Rule({{}, [](const std::string& v) { return !v.empty(); }, "must name a file"})
+      {Field("file", &S::file, "",
+             "the CSV file (from the working directory): time, then one column per element of y")
+           .Rule({{}, [](const std::string& v) { return !v.empty(); }, "must be a file name"})
            .Required(),
        Field("method", &S::method, "", "\"linear\" between the rows, or \"hold\"")
            .Rule(OneOf({"linear", "hold"}))});

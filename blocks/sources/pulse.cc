@@ -45,6 +45,7 @@ double Pulse::Edge(long j) const {
 }
 
 long Pulse::EdgesUntil(double time) const {
+  if (!(time >= settings_.delay)) return 0;  // also for -inf, which the engine asks about
   // A guess from the phase, corrected with the very formula NextTimeEvent returns, so that a
   // major step put on an edge counts it.
   long j = std::max(

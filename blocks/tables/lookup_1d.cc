@@ -14,7 +14,9 @@ const ParameterTable<Lookup1DSettings>& Table() {
       {Field("breakpoints", &S::breakpoints, "", "the inputs x_i, strictly increasing"),
        Field("table", &S::table, "", "the outputs y_i, one per breakpoint"),
        Field("file", &S::file, "",
-             "a CSV file whose first two columns are x and y, instead of breakpoints and table"),
+             "a CSV file (from the working directory) whose first two columns are x and y, instead "
+             "of "
+             "breakpoints and table"),
        Field("method", &S::method, "", "\"linear\" interpolation, or \"hold\" y_i up to x_(i+1)")
            .Rule(OneOf({"linear", "hold"})),
        Field("beyond", &S::beyond, "", "beyond the ends: \"clip\" or \"extrapolate\" (linear)")

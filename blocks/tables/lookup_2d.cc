@@ -15,8 +15,8 @@ const ParameterTable<Lookup2DSettings>& Table() {
        Field("columns", &S::columns, "", "the breakpoints of u2, strictly increasing"),
        Field("table", &S::table, "", "the outputs, row by row (one row per u1 breakpoint)"),
        Field("file", &S::file, "",
-             "a CSV file: column breakpoints in the first row, then a row breakpoint and its "
-             "outputs per row"),
+             "a CSV file (from the working directory): column breakpoints after one ignored number "
+             "in the first row, then a row breakpoint and its outputs per row"),
        Field("beyond", &S::beyond, "", "beyond the ends: \"clip\" or \"extrapolate\"")
            .Rule(OneOf(BeyondChoices()))});
   return table;

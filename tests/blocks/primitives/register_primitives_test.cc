@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blocks/standard_blocks.h"
@@ -13,12 +13,20 @@
 namespace blocksim {
 namespace {
 
-const std::map<BlockCategory, std::vector<std::string>> kTypesByCategory = {
+// One entry per group of registrations, so that a category may appear more than once.
+const std::vector<std::pair<BlockCategory, std::vector<std::string>>> kTypesByCategory = {
     {BlockCategory::kSources, {"Constant", "Step", "Clock", "Ramp", "Sine", "GaussianNoise"}},
     {BlockCategory::kMath,
      {"Gain", "Sum", "Product", "Integrator", "StateSpace", "TransferFunction", "Mux", "Demux"}},
     {BlockCategory::kNonlinear, {"Saturation", "Sign"}},
-    {BlockCategory::kDiscrete, {"ZeroOrderHold"}}};
+    {BlockCategory::kDiscrete, {"ZeroOrderHold"}},
+    // The first-hour library (issue 11).
+    {BlockCategory::kSources, {"Pulse", "Chirp", "UniformNoise", "Signal", "FromFile"}},
+    {BlockCategory::kMath, {"Fcn", "Math", "Abs", "MinMax", "TransportDelay"}},
+    {BlockCategory::kNonlinear,
+     {"Switch", "Relay", "DeadZone", "RateLimiter", "Backlash", "Quantizer", "Compare",
+      "LogicalOperator"}},
+    {BlockCategory::kTables, {"Lookup1D", "Lookup2D"}}};
 
 BlockRegistry Primitives() {
   BlockRegistry registry;
