@@ -34,9 +34,13 @@ blocksim_library(NAME blocks
     indices/isu.cc
     indices/itae.cc
     indices/performance_index.cc
+    math/abs.cc
     math/demux.cc
+    math/fcn.cc
     math/gain.cc
     math/integrator.cc
+    math/math_function.cc
+    math/min_max.cc
     math/mux.cc
     math/pid.cc
     math/pid_settings.cc
@@ -44,19 +48,39 @@ blocksim_library(NAME blocks
     math/state_space.cc
     math/sum.cc
     math/transfer_function.cc
+    math/transport_delay.cc
+    nonlinear/backlash.cc
+    nonlinear/compare.cc
+    nonlinear/dead_zone.cc
+    nonlinear/logical_operator.cc
+    nonlinear/quantizer.cc
+    nonlinear/rate_limiter.cc
+    nonlinear/relay.cc
     nonlinear/saturation.cc
     nonlinear/sign.cc
+    nonlinear/switch.cc
     parameter_checks.cc
     plants/pmdc_constants.cc
     plants/pmdc_motor.cc
     plants/pmdc_motor_brunovsky.cc
     register_adrc.cc
     register_primitives.cc
+    sources/chirp.cc
     sources/clock.cc
     sources/constant.cc
+    sources/from_file.cc
     sources/gaussian_noise.cc
+    sources/pulse.cc
     sources/ramp.cc
+    sources/signal.cc
     sources/sine.cc
     sources/step.cc
+    sources/time_table_source.cc
+    sources/uniform_noise.cc
     standard_blocks.cc
-  DEPS blocksim::core)
+    tables/breakpoints.cc
+    tables/csv_table.cc
+    tables/lookup_1d.cc
+    tables/lookup_2d.cc
+  DEPS blocksim::core
+  PRIVATE_DEPS PkgConfig::MUPARSER)

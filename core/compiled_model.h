@@ -98,6 +98,9 @@ class CompiledModel {
   // the continuous state). Requires EvaluateOutputs() at the state's point. Returns whether the
   // state jumped.
   bool ResetState(RunState& state, int leaf, double* continuous, double* scratch) const;
+  // Lets every block with a workspace advance it at a major step (Block::AdvanceMajorStep).
+  // Requires EvaluateOutputs() at the same point. Returns whether any block's outputs changed.
+  bool AdvanceWorkspaces(RunState& state) const;
   // The earliest sample hit or block time event strictly after `time`.
   double NextScheduledTime(const RunState& state, double time) const;
 

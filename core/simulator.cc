@@ -147,16 +147,30 @@ void Simulator::Evaluate(double time, const std::vector<double>& state) {
 
 // Step 4 of the loop: at a major step's time, outputs with the held discrete states and modes,
 // then the discrete updates of blocks with a sample hit, then new modes from the zero-crossing
-// functions, then the reset maps of blocks whose modes changed, each followed by outputs again if
-// it changed anything. Returns whether the right-hand side or the state changed (the stepper must
-// then restart). At the start of a run (`initial`) the first modes are no events: nothing resets
-// and nothing counts as switched.
+// functions, then the reset maps of blocks whose modes changed, then the blocks' workspaces
+// advanced, each followed by outputs again if it changed anything. Returns whether the
+// right-hand side or the state changed (the stepper must then restart). At the start of a run
+// (`initial`) the first modes are no events: nothing resets and nothing counts as switched.
 bool Simulator::SettleAt(double time, bool initial) {
   Evaluate(time, x_);
   bool changed = model_.UpdateDiscreteStates(run_);
   if (changed) model_.EvaluateOutputs(run_);
+  changed = SettleModes(time, initial) || changed;
+  // The workspaces advance last, with every input settled at this time; what they change can
+  // move a crossing function (a relay watches the other threshold), so the modes follow.
+  if (model_.AdvanceWorkspaces(run_)) {
+    model_.EvaluateOutputs(run_);
+    if (model_.num_zero_crossings() > 0) UpdateModes(time, false);
+    changed = true;
+  }
+  return changed;
+}
+
+// New modes at (time, x_), then the reset maps of the blocks whose modes changed. Returns
+// whether any mode changed or any state jumped.
+bool Simulator::SettleModes(double time, bool initial) {
   reset_ = false;
-  if (model_.num_zero_crossings() == 0) return changed;
+  if (model_.num_zero_crossings() == 0) return false;
   std::vector<double>& modes = run_.modes();
   run_.previous_modes() = modes;
   UpdateModes(time, false);
@@ -171,7 +185,7 @@ bool Simulator::SettleAt(double time, bool initial) {
     switched_[i] = modes[i] != run_.previous_modes()[i];
     modes_changed = modes_changed || switched_[i];
   }
-  return changed || modes_changed || reset_;
+  return modes_changed || reset_;
 }
 
 // The modes at (time, x_): the side each function is on; at an exact zero, the side it is

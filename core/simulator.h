@@ -7,8 +7,9 @@
 //      event_tolerance on the step's interpolant and cut the step there;
 //   3. log output-grid points inside the step from the interpolant;
 //   4. at the new t: outputs, discrete updates of blocks with a hit, new modes (a function at an
-//      exact zero takes the side it is heading to), the blocks' reset maps, outputs again,
-//      check every state and signal is finite, log the major step.
+//      exact zero takes the side it is heading to), the blocks' reset maps, the blocks'
+//      workspaces advanced, outputs again, check every state and signal is finite, log the
+//      major step.
 
 #include <functional>
 #include <memory>
@@ -68,6 +69,7 @@ class Simulator {
   void EvaluateOutputsAt(double time, const double* state);
   static void EvaluateRightHandSide(void* simulator, const double* x, double* dxdt, double t);
   bool SettleAt(double time, bool initial);
+  bool SettleModes(double time, bool initial);
   void UpdateModes(double time, bool after_reset);
   void ProbeDirections(double time, double delta, bool every);
   bool ResetStates(double time);

@@ -15,7 +15,7 @@ const ParameterTable<DiscreteFilterSettings>& Table() {
            Field("denominator", &S::denominator, "",
                  "denominator coefficients a_0, a_1, ... of z^-i; a_0 nonzero; 1 for FIR"),
            Field("width", &S::width, "", "the width of u and y, filtered element by element")
-               .Rule(AtLeast(1))}));
+               .Rule(PortWidth())}));
   return table;
 }
 

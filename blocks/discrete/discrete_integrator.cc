@@ -21,7 +21,7 @@ const ParameterTable<DiscreteIntegratorSettings>& Table() {
                  "when the reset input sets y to x0: none (no input), rising, level")
                .Rule(ResetTriggers())
                .Structural(),
-           Field("width", &S::width, "", "the width of u and y").Rule(AtLeast(1))}));
+           Field("width", &S::width, "", "the width of u and y").Rule(PortWidth())}));
   return table;
 }
 

@@ -11,7 +11,7 @@ const ParameterTable<UnitDelaySettings>& Table() {
       "UnitDelay",
       WithSampleTime<S>(
           {Field("x0", &S::x0, "", "the output before the first sample arrives: one value, or n"),
-           Field("width", &S::width, "", "the width of u and y").Rule(AtLeast(1))}));
+           Field("width", &S::width, "", "the width of u and y").Rule(PortWidth())}));
   return table;
 }
 

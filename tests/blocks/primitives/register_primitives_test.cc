@@ -3,9 +3,9 @@
 
 #include <gtest/gtest.h>
 
-#include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blocks/standard_blocks.h"
@@ -13,7 +13,8 @@
 namespace blocksim {
 namespace {
 
-const std::map<BlockCategory, std::vector<std::string>> kTypesByCategory = {
+// One entry per group of registrations, so that a category may appear more than once.
+const std::vector<std::pair<BlockCategory, std::vector<std::string>>> kTypesByCategory = {
     {BlockCategory::kSources, {"Constant", "Step", "Clock", "Ramp", "Sine", "GaussianNoise"}},
     {BlockCategory::kMath,
      {"Gain", "Sum", "Product", "Integrator", "StateSpace", "TransferFunction", "Mux", "Demux",
@@ -21,7 +22,13 @@ const std::map<BlockCategory, std::vector<std::string>> kTypesByCategory = {
     {BlockCategory::kNonlinear, {"Saturation", "Sign"}},
     {BlockCategory::kDiscrete,
      {"ZeroOrderHold", "UnitDelay", "DiscreteIntegrator", "DiscreteStateSpace",
-      "DiscreteTransferFunction", "DiscreteFilter", "DiscretePid"}}};
+      "DiscreteTransferFunction", "DiscreteFilter", "DiscretePid"}},
+    {BlockCategory::kSources, {"Pulse", "Chirp", "UniformNoise", "Signal", "FromFile"}},
+    {BlockCategory::kMath, {"Fcn", "Math", "Abs", "MinMax", "TransportDelay"}},
+    {BlockCategory::kNonlinear,
+     {"Switch", "Relay", "DeadZone", "RateLimiter", "Backlash", "Quantizer", "Compare",
+      "LogicalOperator"}},
+    {BlockCategory::kTables, {"Lookup1D", "Lookup2D"}}};
 
 BlockRegistry Primitives() {
   BlockRegistry registry;
