@@ -97,8 +97,9 @@ void Simulator::EvaluateRightHandSide(void* simulator, const double* x, double* 
 }
 
 // Blocks are pure functions of the point and of the discrete states and modes, which change only
-// in SettleAt (and there the outputs are evaluated again at once): the signals of the last point
-// evaluated stay valid until another point is. A step's end is asked for up to three times in a
+// in SettleAt (and there the outputs are evaluated again at once, or marked stale when new modes
+// come at the point last evaluated): the signals of the last point evaluated stay valid until
+// another point is. A step's end is asked for up to three times in a
 // row (the crossing check, the settling, the next step's first stage); it is computed once.
 void Simulator::EvaluateOutputsAt(double time, const double* state) {
   EvaluationBuffers& buffers = run_.buffers();
@@ -211,6 +212,8 @@ void Simulator::UpdateModes(double time, bool after_reset) {
   } else if (at_zero) {
     ProbeDirections(time, config_.event_tolerance, false);
   }
+  // New modes at the point last evaluated: its cached outputs were computed with the old ones.
+  if (changed) outputs_valid_ = false;
   if (changed || after_reset || at_zero) Evaluate(time, x_);
 }
 
