@@ -183,6 +183,9 @@ class DocReader {
       return;
     }
     const std::string root = document.document_element().name();
+    if (root == "diagram" && block.marker.kind == MarkerKind::kSaveAs) {
+      ExpectOwnOutputFolder(block, document.document_element().attribute("name").value());
+    }
     if (root == "diagram") {
       DocBlock validate = block;
       validate.text = "blocksim validate '" + file + "'\n";
@@ -201,6 +204,20 @@ class DocReader {
     } else {
       ADD_FAILURE() << Where(block) << ": <" << root
                     << "> is no diagram, study or model: mark it as a fragment";
+    }
+  }
+
+  // A run writes DIR/<diagram name>/: an example named as a shipped diagram would overwrite that
+  // diagram's results.
+  void ExpectOwnOutputFolder(const DocBlock& block, const std::string& name) {
+    for (const fs::directory_entry& entry :
+         fs::recursive_directory_iterator(test_support::SourceDir() + "/diagrams")) {
+      if (entry.path().extension() != ".xml") continue;
+      pugi::xml_document shipped;
+      shipped.load_file(entry.path().c_str());
+      const pugi::xml_attribute shipped_name = shipped.document_element().attribute("name");
+      EXPECT_NE(shipped_name ? shipped_name.value() : entry.path().stem().string(), name)
+          << Where(block) << ": the example writes into the results of " << entry.path();
     }
   }
 
