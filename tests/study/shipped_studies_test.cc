@@ -127,7 +127,7 @@ TEST(ShippedStudiesTest, RunsLoadOnTheirDiagramsWithEveryNameAndSignalFound) {
 
 // Every xml block of docs/study-format.md comes after a line naming its file in backticks:
 // "`studies/paper/omega0_sweep.xml`:" for the whole file, "From `...`:" for whole lines
-// of it.
+// of it (the docs test's marker between them, docs/README.md, is skipped).
 TEST(ShippedStudiesTest, DocumentationExamplesAreTheseFilesVerbatim) {
   std::istringstream doc(
       test_support::ReadFile(test_support::SourceDir() + "/docs/study-format.md"));
@@ -135,7 +135,7 @@ TEST(ShippedStudiesTest, DocumentationExamplesAreTheseFilesVerbatim) {
   std::string previous;  // the last non-blank line before a block
   for (std::string line; std::getline(doc, line);) {
     if (line != "```xml") {
-      if (!line.empty()) previous = line;
+      if (!line.empty() && !line.starts_with("<!--")) previous = line;
       continue;
     }
     const std::size_t open = previous.find('`');
