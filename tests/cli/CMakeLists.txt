@@ -28,7 +28,8 @@ target_compile_definitions(cli_tests PRIVATE BLOCKSIM_EXE="$<TARGET_FILE:blocksi
 add_dependencies(cli_tests blocksim)
 
 # Whether Mesa is loaded is a property of the process, so this test has a binary of its own.
-blocksim_test(NAME lazy_graphics_tests SOURCES lazy_graphics_test.cc DEPS blocksim_app)
+blocksim_test(NAME lazy_graphics_tests SOURCES lazy_graphics_test.cc
+  DEPS blocksim_test_support blocksim_app)
 
 # The figures of a sweep and their statistics, from runs built in the tests (no simulation).
 blocksim_test(NAME sweep_figures_tests

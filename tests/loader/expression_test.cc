@@ -44,10 +44,12 @@ TEST(ExpressionTest, ConstantsAreTheExactDoubles) {
 TEST(ExpressionTest, InfinityIsAConstantAndOverflowIsNamed) {
   EXPECT_EQ(Eval("inf"), std::numeric_limits<double>::infinity());
   EXPECT_EQ(Eval("-inf"), -std::numeric_limits<double>::infinity());
-  EXPECT_TRUE(FailsAt([] { Eval("1e400"); }, "f:1:1",
-                      {"x: the number '1e400' overflows: doubles end at 1.8e308"}));
-  EXPECT_TRUE(FailsAt([] { Eval("-2.5e+309 * N"); }, "f:1:1", {"the number '2.5e+309' overflows"}));
-  EXPECT_TRUE(FailsAt([] { Eval("inf - inf"); }, "f:1:1", {"'inf - inf' is not finite"}));
+  EXPECT_TRUE(test_support::FailsAt([] { Eval("1e400"); }, "f:1:1",
+                                    {"x: the number '1e400' overflows: doubles end at 1.8e308"}));
+  EXPECT_TRUE(test_support::FailsAt([] { Eval("-2.5e+309 * N"); }, "f:1:1",
+                                    {"the number '2.5e+309' overflows"}));
+  EXPECT_TRUE(
+      test_support::FailsAt([] { Eval("inf - inf"); }, "f:1:1", {"'inf - inf' is not finite"}));
   EXPECT_EQ(Eval("1e-400"), 0);  // underflow is a zero, as in any double arithmetic
 }
 
