@@ -206,14 +206,15 @@ void Simulator::UpdateModes(double time, bool after_reset) {
     modes[i] = mode;
     at_zero = at_zero || (!sliding_[i] && crossing_functions_[i] == 0);
   }
+  // New modes at the point last evaluated: its cached outputs were computed with the old ones,
+  // and a probe starts from it.
+  if (changed) outputs_valid_ = false;
   // A probe evaluates elsewhere, so the outputs at (time, x_) are due again after it.
   if (after_reset) {
     ProbeDirections(time, 10 * config_.event_tolerance, true);
   } else if (at_zero) {
     ProbeDirections(time, config_.event_tolerance, false);
   }
-  // New modes at the point last evaluated: its cached outputs were computed with the old ones.
-  if (changed) outputs_valid_ = false;
   if (changed || after_reset || at_zero) Evaluate(time, x_);
 }
 
