@@ -21,8 +21,8 @@ std::vector<int> CheckWidths(const std::string& type, std::vector<int> widths,
   for (int width : widths) {
     if (!PortWidth().Holds(width)) {
       FailParameter(type, name,
-                    "must hold widths from 1 to " + std::to_string(kMaxPortWidth) + ", got " +
-                        std::to_string(width));
+                    "must hold widths of at least 1 and at most " + std::to_string(kMaxPortWidth) +
+                        ", got " + std::to_string(width));
     }
   }
   return widths;

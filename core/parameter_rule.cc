@@ -46,7 +46,13 @@ ParameterRule InRange(double low, double high) {
 ParameterRule PortWidth() {
   return {[](double v) { return v >= 1 && v <= kMaxPortWidth; },
           {},
-          "must be a width from 1 to " + FormatNumber(kMaxPortWidth)};
+          "must be at least 1 and at most " + std::to_string(kMaxPortWidth)};
+}
+
+ParameterRule PortCount() {
+  return {[](double v) { return v >= 1 && v <= kMaxPortCount; },
+          {},
+          "must be at least 1 and at most " + std::to_string(kMaxPortCount)};
 }
 
 ParameterRule OneOf(std::vector<std::string> choices) {

@@ -29,6 +29,9 @@ ParameterRule InRange(double low, double high);  // low <= v <= high
 // (a million doubles is 8 MB per vector; a block holds several) before anything could say so.
 inline constexpr int kMaxPortWidth = 1'000'000;
 ParameterRule PortWidth();
+// A count of ports a block declares from a parameter: 1 <= v <= kMaxPortCount.
+inline constexpr int kMaxPortCount = 1024;
+ParameterRule PortCount();
 ParameterRule OneOf(std::vector<std::string> choices);
 ParameterRule AnyText();
 

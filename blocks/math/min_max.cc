@@ -9,7 +9,7 @@ const ParameterTable<MinMaxSettings>& Table() {
       "MinMax",
       {Field("function", &S::function, "", "\"min\" or \"max\"").Rule(OneOf({"min", "max"})),
        Field("inputs", &S::inputs, "", "the number of inputs (1: over the elements of u)")
-           .Rule(AtLeast(1)),
+           .Rule(PortCount()),
        Field("width", &S::width, "", "the width of every input").Rule(PortWidth())});
   return table;
 }

@@ -10,7 +10,7 @@ const ParameterTable<LogicalOperatorSettings>& Table() {
       {Field("op", &S::op, "", "the operation")
            .Rule(OneOf({"AND", "OR", "XOR", "NAND", "NOR", "NOT"})),
        Field("inputs", &S::inputs, "", "the number of inputs (1 for NOT, at least 2 otherwise)")
-           .Rule(AtLeast(1)),
+           .Rule(PortCount()),
        Field("width", &S::width, "", "the width of every input and of y").Rule(PortWidth())});
   return table;
 }

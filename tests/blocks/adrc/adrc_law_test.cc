@@ -40,7 +40,7 @@ TEST(AdrcLaw, UsesTheLastElement) {
 TEST(AdrcLaw, ParameterErrors) {
   ExpectParameterError([] { AdrcLaw(AdrcLawSettings{.b0 = 0}); }, "b0", "must be finite and not 0");
   ExpectParameterError([] { AdrcLaw(AdrcLawSettings{.order = 0, .b0 = 2}); }, "order",
-                       "must be at least 1");
+                       "must be from 1 to 64");
   ExpectParameterError([] { AdrcLaw(AdrcLawSettings{.b0 = 2, .form = "textbook"}); }, "form",
                        "must be one of \"printed\", \"standard\"");
   ExpectParameterError(
