@@ -153,8 +153,9 @@ Json MetricsJson(const PreparedDiagram& prepared, const LoadOptions& options,
     metrics["error_time"] = outcome.error_time ? Json(*outcome.error_time) : Json();
     metrics["time_reached"] = simulator.time();
     metrics["kept"] = outcome.kept;
-    metrics["stale"] = outcome.stale;
   }
+  // Files this run did not rewrite: after a run that did not finish, or one without figures.
+  if (!outcome.stale.empty()) metrics["stale"] = outcome.stale;
   return metrics;
 }
 

@@ -47,9 +47,12 @@ TEST(LazyGraphics, OnlyTheFirstFigureLoadsMesa) {
   EXPECT_TRUE(renderer::GlLibraryLoaded());
   EXPECT_TRUE(MesaMapped());
 
-  // A run without figures removes the earlier run's, which would not match its signals.
+  // A run without figures deletes nothing it did not write: the earlier run's figure stays, listed
+  // as stale in metrics.json, since it would not match the new signals.
   EXPECT_EQ(Cli({"run", diagram, "--no-figures", "-o", out}).code, 0);
-  EXPECT_FALSE(std::filesystem::exists(figure));
+  EXPECT_TRUE(std::filesystem::exists(figure));
+  EXPECT_NE(test_support::ReadFile(out + "/ramp_integral/metrics.json").find("\"stale\""),
+            std::string::npos);
   EXPECT_TRUE(std::filesystem::exists(out + "/ramp_integral/signals.csv"));
 }
 

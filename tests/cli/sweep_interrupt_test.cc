@@ -17,7 +17,7 @@ namespace {
 
 // 20 s of a lag at 1 ms steps, some tens of milliseconds a run, and 500 runs of it.
 constexpr char kSlowLag[] = R"(<diagram name="slow_lag">
-  <simulation solver="rk4" stop="20" step="0.001"/>
+  <simulation solver="rk4" stop="200" step="0.001"/>
   <blocks>
     <block name="noise" type="GaussianNoise" variance="0.01" period="0.01"/>
     <block name="lag" type="TransferFunction" numerator="1" denominator="0.1 1"/>
