@@ -38,9 +38,9 @@ constexpr int kMaxScheduled = 200;
 // resolve: the input is diagrams/paper/input.xml (the paper's diagrams include
 // "../../models/pmdc_drive.xml"), and the project's models lie both in models/ and beside the
 // input (tests and hand-written seeds include "pmdc_drive.xml").
-class Workspace {
+class FuzzFolder {
  public:
-  Workspace() {
+  FuzzFolder() {
     std::string pattern = (std::filesystem::temp_directory_path() / "blocksim_fuzz_XXXXXX");
     if (!mkdtemp(pattern.data())) std::abort();
     root_ = pattern;
@@ -54,7 +54,7 @@ class Workspace {
     }
     input_ = (input_dir / "input.xml").string();
   }
-  ~Workspace() {
+  ~FuzzFolder() {
     std::error_code ignored;
     std::filesystem::remove_all(root_, ignored);
   }
@@ -105,10 +105,10 @@ void LoadRunAndLayOut(const std::string& path, const renderer::Font& font) {
 }  // namespace blocksim
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const blocksim::Workspace workspace;
+  static const blocksim::FuzzFolder folder;
   static const blocksim::renderer::Font font(blocksim::renderer::DefaultFontPath());
   try {
-    blocksim::LoadRunAndLayOut(workspace.Write(data, size), font);
+    blocksim::LoadRunAndLayOut(folder.Write(data, size), font);
   } catch (const blocksim::Error&) {
     // The diagram was rejected with a message: what bad input should get.
   }
