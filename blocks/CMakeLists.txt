@@ -36,6 +36,7 @@ blocksim_library(NAME blocks
     indices/performance_index.cc
     math/abs.cc
     math/demux.cc
+    math/element_sign.cc
     math/fcn.cc
     math/gain.cc
     math/integrator.cc
@@ -50,6 +51,7 @@ blocksim_library(NAME blocks
     math/transfer_function.cc
     math/transport_delay.cc
     nonlinear/backlash.cc
+    nonlinear/band.cc
     nonlinear/compare.cc
     nonlinear/dead_zone.cc
     nonlinear/logical_operator.cc
@@ -70,6 +72,7 @@ blocksim_library(NAME blocks
     sources/constant.cc
     sources/from_file.cc
     sources/gaussian_noise.cc
+    sources/noise_source.cc
     sources/pulse.cc
     sources/ramp.cc
     sources/signal.cc

@@ -12,10 +12,7 @@ const ParameterTable<AbsSettings>& Table() {
 }  // namespace
 
 Abs::Abs(const AbsSettings& settings)
-    : Block(Table().block_type()), u_(DeclareInput("u", Table().Check(settings).width)) {
-  DeclareOutput("y", settings.width, "", Feedthrough::All());
-  DeclareZeroCrossings(settings.width);
-}
+    : ElementSignBlock(Table().block_type(), Table().Check(settings).width) {}
 
 BlockType Abs::Describe() {
   return DescribeBlock<Abs>(Table(), BlockCategory::kMath,
@@ -24,13 +21,7 @@ BlockType Abs::Describe() {
 
 void Abs::CalcOutput(int, const Context& context, VectorRef output) const {
   const ConstVectorRef u = context.input(u_);
-  for (Eigen::Index i = 0; i < u.size(); ++i) {
-    output[i] = context.mode(static_cast<int>(i)) < 0 ? -u[i] : u[i];
-  }
-}
-
-void Abs::CalcZeroCrossings(const Context& context, VectorRef functions) const {
-  functions = context.input(u_);
+  for (Eigen::Index i = 0; i < u.size(); ++i) output[i] = HeldSign(context, i) < 0 ? -u[i] : u[i];
 }
 
 }  // namespace blocksim

@@ -24,7 +24,9 @@ struct BacklashWorkspace final : Workspace {
 }  // namespace
 
 Backlash::Backlash(const BacklashSettings& settings)
-    : Block(Table().block_type()), settings_(Table().Check(settings)) {
+    : WorkspaceBlock(Table().block_type(), std::type_identity<BacklashWorkspace>{},
+                     settings.initial),
+      settings_(Table().Check(settings)) {
   u_ = DeclareInput("u");
   DeclareOutput("y", 1, "", Feedthrough::All());
 }
@@ -34,10 +36,6 @@ BlockType Backlash::Describe() {
       Table(), BlockCategory::kNonlinear,
       "Play in a gear train: y moves only once u has taken up the dead band.",
       "y = clamp(y_k, u - deadband/2, u + deadband/2), y_k the output at the last major step");
-}
-
-std::unique_ptr<Workspace> Backlash::MakeWorkspace() const {
-  return std::make_unique<BacklashWorkspace>(settings_.initial);
 }
 
 double Backlash::Engaged(const Context& context) const {

@@ -11,7 +11,7 @@
 //
 // Ports: input u (width 1) -> output y (width 1; feedthrough from u).
 
-#include "core/block.h"
+#include "blocks/workspace_block.h"
 #include "core/block_type.h"
 
 namespace blocksim {
@@ -21,13 +21,12 @@ struct BacklashSettings {
   double initial = 0;   // y at the start
 };
 
-class Backlash final : public Block {
+class Backlash final : public WorkspaceBlock {
  public:
   explicit Backlash(const BacklashSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
-  std::unique_ptr<Workspace> MakeWorkspace() const override;
   bool AdvanceMajorStep(const Context& context) const override;
 
  private:

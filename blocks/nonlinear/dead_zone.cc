@@ -1,8 +1,5 @@
 #include "blocks/nonlinear/dead_zone.h"
 
-#include "blocks/nonlinear/band.h"
-#include "core/base/numbers.h"
-
 namespace blocksim {
 namespace {
 
@@ -18,16 +15,8 @@ const ParameterTable<DeadZoneSettings>& Table() {
 }  // namespace
 
 DeadZone::DeadZone(const DeadZoneSettings& settings)
-    : Block(Table().block_type()), settings_(Table().Check(settings)) {
-  if (!(settings_.lower < settings_.upper)) {
-    FailParameter(type(), "lower",
-                  "must be below upper, got lower = " + FormatNumber(settings_.lower) +
-                      " and upper = " + FormatNumber(settings_.upper));
-  }
-  u_ = DeclareInput("u", settings_.width);
-  DeclareOutput("y", settings_.width, "", Feedthrough::All());
-  DeclareZeroCrossings(2 * settings_.width);
-}
+    : BandBlock(Table().block_type(), Table().Check(settings).lower, settings.upper,
+                settings.width) {}
 
 BlockType DeadZone::Describe() {
   return DescribeBlock<DeadZone>(Table(), BlockCategory::kNonlinear,
@@ -39,12 +28,8 @@ void DeadZone::CalcOutput(int, const Context& context, VectorRef output) const {
   const ConstVectorRef u = context.input(u_);
   for (Eigen::Index i = 0; i < u.size(); ++i) {
     const int side = BandSide(context, i);
-    output[i] = side > 0 ? u[i] - settings_.upper : side < 0 ? u[i] - settings_.lower : 0.0;
+    output[i] = side > 0 ? u[i] - upper_ : side < 0 ? u[i] - lower_ : 0.0;
   }
-}
-
-void DeadZone::CalcZeroCrossings(const Context& context, VectorRef functions) const {
-  CalcBandCrossings(context.input(u_), settings_.lower, settings_.upper, functions);
 }
 
 }  // namespace blocksim

@@ -11,7 +11,7 @@
 //
 // Ports: input u (width n) -> output y (width n; feedthrough from u).
 
-#include "core/block.h"
+#include "blocks/nonlinear/band.h"
 #include "core/block_type.h"
 
 namespace blocksim {
@@ -23,17 +23,12 @@ struct DeadZoneSettings {
   int width = 1;  // n
 };
 
-class DeadZone final : public Block {
+class DeadZone final : public BandBlock {
  public:
   explicit DeadZone(const DeadZoneSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
-  void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
-
- private:
-  DeadZoneSettings settings_;
-  int u_;
 };
 
 }  // namespace blocksim

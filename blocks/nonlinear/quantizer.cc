@@ -25,7 +25,9 @@ struct QuantizerWorkspace final : Workspace {
 }  // namespace
 
 Quantizer::Quantizer(const QuantizerSettings& settings)
-    : Block(Table().block_type()), settings_(Table().Check(settings)) {
+    : WorkspaceBlock(Table().block_type(), std::type_identity<QuantizerWorkspace>{},
+                     settings.width),
+      settings_(Table().Check(settings)) {
   u_ = DeclareInput("u", settings_.width);
   DeclareOutput("y", settings_.width, "", Feedthrough::All());
   DeclareZeroCrossings(2 * settings_.width);
@@ -35,10 +37,6 @@ BlockType Quantizer::Describe() {
   return DescribeBlock<Quantizer>(Table(), BlockCategory::kNonlinear,
                                   "Rounds its input to a multiple of the quantum.",
                                   "y = quantum * round(u / quantum)");
-}
-
-std::unique_ptr<Workspace> Quantizer::MakeWorkspace() const {
-  return std::make_unique<QuantizerWorkspace>(settings_.width);
 }
 
 bool Quantizer::AdvanceMajorStep(const Context& context) const {

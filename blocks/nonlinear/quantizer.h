@@ -10,7 +10,7 @@
 //
 // Ports: input u (width n) -> output y (width n; feedthrough from u).
 
-#include "core/block.h"
+#include "blocks/workspace_block.h"
 #include "core/block_type.h"
 
 namespace blocksim {
@@ -20,14 +20,13 @@ struct QuantizerSettings {
   int width = 1;         // n
 };
 
-class Quantizer final : public Block {
+class Quantizer final : public WorkspaceBlock {
  public:
   explicit Quantizer(const QuantizerSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
-  std::unique_ptr<Workspace> MakeWorkspace() const override;
   bool AdvanceMajorStep(const Context& context) const override;
 
  private:

@@ -29,7 +29,8 @@ struct RateLimiterWorkspace final : Workspace {
 }  // namespace
 
 RateLimiter::RateLimiter(const RateLimiterSettings& settings)
-    : Block(Table().block_type()), settings_(Table().Check(settings)) {
+    : WorkspaceBlock(Table().block_type(), std::type_identity<RateLimiterWorkspace>{}),
+      settings_(Table().Check(settings)) {
   u_ = DeclareInput("u");
   DeclareOutput("y", 1, "", Feedthrough::All());
 }
@@ -39,10 +40,6 @@ BlockType RateLimiter::Describe() {
       Table(), BlockCategory::kNonlinear, "Follows its input with a bounded rate of change.",
       "y = y_k + clamp(u - y_k, falling (t - t_k), rising (t - t_k)), (t_k, y_k) the output at "
       "the last major step");
-}
-
-std::unique_ptr<Workspace> RateLimiter::MakeWorkspace() const {
-  return std::make_unique<RateLimiterWorkspace>();
 }
 
 double RateLimiter::Limited(const Context& context) const {

@@ -12,7 +12,7 @@
 //
 // Ports: input u (width 1) -> output y (width 1; feedthrough from u).
 
-#include "core/block.h"
+#include "blocks/workspace_block.h"
 #include "core/block_type.h"
 
 namespace blocksim {
@@ -22,13 +22,12 @@ struct RateLimiterSettings {
   double falling = -1;  // [1/s] the smallest rate, negative
 };
 
-class RateLimiter final : public Block {
+class RateLimiter final : public WorkspaceBlock {
  public:
   explicit RateLimiter(const RateLimiterSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
-  std::unique_ptr<Workspace> MakeWorkspace() const override;
   bool AdvanceMajorStep(const Context& context) const override;
 
  private:

@@ -24,7 +24,8 @@ struct RelayWorkspace final : Workspace {
 }  // namespace
 
 Relay::Relay(const RelaySettings& settings)
-    : Block(Table().block_type()), settings_(Table().Check(settings)) {
+    : WorkspaceBlock(Table().block_type(), std::type_identity<RelayWorkspace>{}),
+      settings_(Table().Check(settings)) {
   if (settings_.off_point > settings_.on_point) {
     FailParameter(type(), "off_point",
                   "must be at most on_point, got off_point = " + FormatNumber(settings_.off_point) +
@@ -39,10 +40,6 @@ BlockType Relay::Describe() {
   return DescribeBlock<Relay>(
       Table(), BlockCategory::kNonlinear, "A two-level switch with hysteresis.",
       "switches on when u >= on_point, off when u <= off_point; y = on_value or off_value");
-}
-
-std::unique_ptr<Workspace> Relay::MakeWorkspace() const {
-  return std::make_unique<RelayWorkspace>();
 }
 
 bool Relay::AdvanceMajorStep(const Context& context) const {

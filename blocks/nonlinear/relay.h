@@ -13,7 +13,7 @@
 // Ports: input u (width 1) -> output y (width 1; no feedthrough: y is the held side, which
 // changes only at a located crossing).
 
-#include "core/block.h"
+#include "blocks/workspace_block.h"
 #include "core/block_type.h"
 
 namespace blocksim {
@@ -26,14 +26,13 @@ struct RelaySettings {
   double off_value = 0;
 };
 
-class Relay final : public Block {
+class Relay final : public WorkspaceBlock {
  public:
   explicit Relay(const RelaySettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
-  std::unique_ptr<Workspace> MakeWorkspace() const override;
   bool AdvanceMajorStep(const Context& context) const override;
 
  private:

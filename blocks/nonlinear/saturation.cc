@@ -1,9 +1,5 @@
 #include "blocks/nonlinear/saturation.h"
 
-#include "blocks/nonlinear/band.h"
-#include "core/base/numbers.h"
-#include "core/parameter_rule.h"
-
 namespace blocksim {
 namespace {
 
@@ -20,16 +16,8 @@ const ParameterTable<SaturationSettings>& Table() {
 }  // namespace
 
 Saturation::Saturation(const SaturationSettings& settings)
-    : Block(Table().block_type()), settings_(Table().Check(settings)) {
-  if (!(settings_.lower < settings_.upper)) {
-    FailParameter(type(), "lower",
-                  "must be below upper, got lower = " + FormatNumber(settings_.lower) +
-                      " and upper = " + FormatNumber(settings_.upper));
-  }
-  u_ = DeclareInput("u", settings_.width);
-  DeclareOutput("y", settings_.width, "", Feedthrough::All());
-  DeclareZeroCrossings(2 * settings_.width);
-}
+    : BandBlock(Table().block_type(), Table().Check(settings).lower, settings.upper,
+                settings.width) {}
 
 BlockType Saturation::Describe() {
   return DescribeBlock<Saturation>(
@@ -42,12 +30,8 @@ void Saturation::CalcOutput(int, const Context& context, VectorRef output) const
   const ConstVectorRef u = context.input(u_);
   for (Eigen::Index i = 0; i < u.size(); ++i) {
     const int side = BandSide(context, i);
-    output[i] = side > 0 ? settings_.upper : side < 0 ? settings_.lower : u[i];
+    output[i] = side > 0 ? upper_ : side < 0 ? lower_ : u[i];
   }
-}
-
-void Saturation::CalcZeroCrossings(const Context& context, VectorRef functions) const {
-  CalcBandCrossings(context.input(u_), settings_.lower, settings_.upper, functions);
 }
 
 }  // namespace blocksim

@@ -13,7 +13,7 @@
 //
 // Ports: input u (width n, any unit) -> output y (width n, any unit; feedthrough from u).
 
-#include "core/block.h"
+#include "blocks/nonlinear/band.h"
 #include "core/block_type.h"
 
 namespace blocksim {
@@ -25,17 +25,12 @@ struct SaturationSettings {
   int width = 1;  // n
 };
 
-class Saturation final : public Block {
+class Saturation final : public BandBlock {
  public:
   explicit Saturation(const SaturationSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
-  void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
-
- private:
-  SaturationSettings settings_;
-  int u_;
 };
 
 }  // namespace blocksim

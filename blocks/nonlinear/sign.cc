@@ -12,10 +12,7 @@ const ParameterTable<SignSettings>& Table() {
 }  // namespace
 
 Sign::Sign(const SignSettings& settings)
-    : Block(Table().block_type()), u_(DeclareInput("u", Table().Check(settings).width)) {
-  DeclareOutput("y", settings.width, "", Feedthrough::All());
-  DeclareZeroCrossings(settings.width);
-}
+    : ElementSignBlock(Table().block_type(), Table().Check(settings).width) {}
 
 BlockType Sign::Describe() {
   return DescribeBlock<Sign>(Table(), BlockCategory::kNonlinear,
@@ -24,11 +21,7 @@ BlockType Sign::Describe() {
 }
 
 void Sign::CalcOutput(int, const Context& context, VectorRef output) const {
-  for (Eigen::Index i = 0; i < output.size(); ++i) output[i] = context.mode(static_cast<int>(i));
-}
-
-void Sign::CalcZeroCrossings(const Context& context, VectorRef functions) const {
-  functions = context.input(u_);
+  for (Eigen::Index i = 0; i < output.size(); ++i) output[i] = HeldSign(context, i);
 }
 
 }  // namespace blocksim

@@ -42,14 +42,10 @@ constexpr int kWordsPerDrawLog2 = 32;
 }  // namespace
 
 GaussianNoise::GaussianNoise(const GaussianNoiseSettings& settings)
-    : Block(Table().block_type()),
-      settings_(Table().Check(settings)),
-      standard_deviation_(std::sqrt(settings_.variance)),
-      stream_key_(Mix64(settings_.seed)) {
-  DeclareOutput("y", 1, "", Feedthrough::None());
-  DeclareDiscreteState(Eigen::Vector2d(settings_.mean, 0), {settings_.period, settings_.offset},
-                       {"value", "count"});
-}
+    : NoiseSource(Table().block_type(), Table().Check(settings).seed, settings.mean,
+                  {settings.period, settings.offset}),
+      settings_(settings),
+      standard_deviation_(std::sqrt(settings_.variance)) {}
 
 BlockType GaussianNoise::Describe() {
   return DescribeBlock<GaussianNoise>(
@@ -61,7 +57,6 @@ BlockType GaussianNoise::Describe() {
 }
 
 double GaussianNoise::StandardNormal(std::uint64_t seed, std::uint64_t index) {
-  // Mixing the seed makes neighbouring seeds start at unrelated points of SplitMix64's sequence.
   return StandardNormalOfKey(Mix64(seed), index);
 }
 
@@ -70,16 +65,8 @@ double GaussianNoise::StandardNormalOfKey(std::uint64_t key, std::uint64_t index
   return std::normal_distribution<double>(0.0, 1.0)(words);
 }
 
-void GaussianNoise::CalcOutput(int, const Context& context, VectorRef output) const {
-  output[0] = context.discrete_state()[0];
-}
-
-void GaussianNoise::CalcDiscreteUpdate(const Context& context, VectorRef next_state) const {
-  const double count = context.discrete_state()[1];
-  next_state[0] =
-      settings_.mean +
-      standard_deviation_ * StandardNormalOfKey(stream_key_, static_cast<std::uint64_t>(count));
-  next_state[1] = count + 1;
+double GaussianNoise::Draw(std::uint64_t key, std::uint64_t index) const {
+  return settings_.mean + standard_deviation_ * StandardNormalOfKey(key, index);
 }
 
 }  // namespace blocksim

@@ -29,7 +29,8 @@ struct PulseWorkspace final : Workspace {
 }  // namespace
 
 Pulse::Pulse(const PulseSettings& settings)
-    : Block(Table().block_type()), settings_(Table().Check(settings)) {
+    : WorkspaceBlock(Table().block_type(), std::type_identity<PulseWorkspace>{}),
+      settings_(Table().Check(settings)) {
   DeclareOutput("y", 1, "", Feedthrough::None());
 }
 
@@ -56,10 +57,6 @@ long Pulse::EdgesUntil(double time) const {
 }
 
 double Pulse::NextTimeEvent(double time) const { return Edge(EdgesUntil(time)); }
-
-std::unique_ptr<Workspace> Pulse::MakeWorkspace() const {
-  return std::make_unique<PulseWorkspace>();
-}
 
 bool Pulse::AdvanceMajorStep(const Context& context) const {
   auto& pulse = context.workspace<PulseWorkspace>();

@@ -10,7 +10,7 @@
 //
 // Ports: output y (width 1).
 
-#include "core/block.h"
+#include "blocks/workspace_block.h"
 #include "core/block_type.h"
 
 namespace blocksim {
@@ -23,14 +23,13 @@ struct PulseSettings {
   double delay = 0;   // [s] the first rising edge
 };
 
-class Pulse final : public Block {
+class Pulse final : public WorkspaceBlock {
  public:
   explicit Pulse(const PulseSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   double NextTimeEvent(double time) const override;
-  std::unique_ptr<Workspace> MakeWorkspace() const override;
   bool AdvanceMajorStep(const Context& context) const override;
 
  private:

@@ -17,7 +17,7 @@ struct HeldRow final : Workspace {
 }  // namespace
 
 TimeTableSource::TimeTableSource(std::string type, bool hold)
-    : Block(std::move(type)), hold_(hold) {}
+    : WorkspaceBlock(std::move(type), std::type_identity<HeldRow>{}), hold_(hold) {}
 
 void TimeTableSource::SetTable(std::vector<double> times, std::vector<double> values, int width,
                                const std::string& times_name, const std::string& values_name) {
@@ -33,10 +33,6 @@ void TimeTableSource::SetTable(std::vector<double> times, std::vector<double> va
 double TimeTableSource::NextTimeEvent(double time) const {
   const auto next = std::upper_bound(times_.begin(), times_.end(), time);
   return next == times_.end() ? kNever : *next;
-}
-
-std::unique_ptr<Workspace> TimeTableSource::MakeWorkspace() const {
-  return std::make_unique<HeldRow>();
 }
 
 bool TimeTableSource::AdvanceMajorStep(const Context& context) const {

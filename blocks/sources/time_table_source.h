@@ -13,15 +13,14 @@
 #include <string>
 #include <vector>
 
-#include "core/block.h"
+#include "blocks/workspace_block.h"
 
 namespace blocksim {
 
-class TimeTableSource : public Block {
+class TimeTableSource : public WorkspaceBlock {
  public:
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   double NextTimeEvent(double time) const override;
-  std::unique_ptr<Workspace> MakeWorkspace() const override;
   bool AdvanceMajorStep(const Context& context) const override;
 
  protected:

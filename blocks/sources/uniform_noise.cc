@@ -26,17 +26,14 @@ double UnitDrawOfKey(std::uint64_t key, std::uint64_t index) {
 }  // namespace
 
 UniformNoise::UniformNoise(const UniformNoiseSettings& settings)
-    : Block(Table().block_type()),
-      settings_(Table().Check(settings)),
-      stream_key_(Mix64(settings_.seed)) {
+    : NoiseSource(Table().block_type(), Table().Check(settings).seed,
+                  (settings.minimum + settings.maximum) / 2, {settings.period, settings.offset}),
+      settings_(settings) {
   if (settings_.maximum < settings_.minimum) {
     FailParameter(type(), "maximum",
                   "must be at least minimum, got minimum = " + FormatNumber(settings_.minimum) +
                       " and maximum = " + FormatNumber(settings_.maximum));
   }
-  DeclareOutput("y", 1, "", Feedthrough::None());
-  DeclareDiscreteState(Eigen::Vector2d((settings_.minimum + settings_.maximum) / 2, 0),
-                       {settings_.period, settings_.offset}, {"value", "count"});
 }
 
 BlockType UniformNoise::Describe() {
@@ -52,15 +49,8 @@ double UniformNoise::UnitDraw(std::uint64_t seed, std::uint64_t index) {
   return UnitDrawOfKey(Mix64(seed), index);
 }
 
-void UniformNoise::CalcOutput(int, const Context& context, VectorRef output) const {
-  output[0] = context.discrete_state()[0];
-}
-
-void UniformNoise::CalcDiscreteUpdate(const Context& context, VectorRef next_state) const {
-  const double count = context.discrete_state()[1];
-  const double w = UnitDrawOfKey(stream_key_, static_cast<std::uint64_t>(count));
-  next_state[0] = settings_.minimum + (settings_.maximum - settings_.minimum) * w;
-  next_state[1] = count + 1;
+double UniformNoise::Draw(std::uint64_t key, std::uint64_t index) const {
+  return settings_.minimum + (settings_.maximum - settings_.minimum) * UnitDrawOfKey(key, index);
 }
 
 }  // namespace blocksim

@@ -12,17 +12,7 @@
 namespace blocksim::loader_test {
 namespace {
 
-class FuzzFindingsTest : public testing::Test {
- protected:
-  // Writes `text` as d.xml and checks that loading it fails at `line_column`.
-  testing::AssertionResult LoadFailsAt(const std::string& text, const std::string& line_column,
-                                       const std::vector<std::string>& fragments) {
-    const std::string path = files_.Write("d.xml", text);
-    return test_support::FailsAt([&] { Load(path); }, path + ":" + line_column, fragments);
-  }
-
-  test_support::ScratchDir files_;
-};
+class FuzzFindingsTest : public LoadFailureTest {};
 
 std::string Repeat(const std::string& text, int times) {
   std::string repeated;

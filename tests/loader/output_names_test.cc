@@ -45,13 +45,8 @@ TEST(OutputNamesTest, ColumnNamesKeepTheCsvHeaderIntact) {
   }
 }
 
-class OutputNamesLoadTest : public testing::Test {
+class OutputNamesLoadTest : public LoadFailureTest {
  protected:
-  testing::AssertionResult LoadFailsAt(const std::string& text, const std::string& line_column,
-                                       const std::vector<std::string>& fragments) {
-    const std::string path = files_.Write("d.xml", text);
-    return test_support::FailsAt([&] { Load(path); }, path + ":" + line_column, fragments);
-  }
   // A diagram whose only content is a logged signal and a figure of it.
   static std::string WithFigureFile(const std::string& file) {
     return "<diagram>\n  <log>\n    <signal port=\"m.y\" as=\"w\"/>\n  </log>\n  <figure file=\"" +
@@ -61,7 +56,6 @@ class OutputNamesLoadTest : public testing::Test {
     return "<diagram>\n  <log>\n    <signal port=\"m.y\" as=\"" + as +
            "\"/>\n  </log>\n</diagram>\n";
   }
-  test_support::ScratchDir files_;
 };
 
 TEST_F(OutputNamesLoadTest, ADiagramNameThatIsAPathIsRefused) {
