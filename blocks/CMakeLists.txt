@@ -46,6 +46,7 @@ blocksim_library(NAME blocks
     math/pid.cc
     math/pid_settings.cc
     math/product.cc
+    math/reset_crossing.cc
     math/state_space.cc
     math/sum.cc
     math/transfer_function.cc

@@ -11,11 +11,12 @@ const ParameterTable<DiscretePidSettings>& Table() {
         Field("method", &S::method, "",
               "the rule of the integral and the filter: forward, backward, trapezoidal")
             .Rule(IntegrationMethods()));
-    fields.push_back(Field("reset", &S::reset, "",
-                           "when the reset input restarts the integral: none (no input), rising, "
-                           "level")
-                         .Rule(ResetTriggers())
-                         .Structural());
+    fields.push_back(
+        Field<S>("reset", &PidSettings::reset, "",
+                 "when the reset input restarts the integral: none (no input), rising, "
+                 "level")
+            .Rule(ResetTriggers())
+            .Structural());
     return WithSampleTime(std::move(fields));
   }());
   return table;

@@ -34,7 +34,6 @@ namespace blocksim {
 
 struct DiscretePidSettings : PidSettings, SampleTimeSettings {
   std::string method = "forward";  // "forward", "backward" or "trapezoidal"
-  std::string reset = "none";      // "none", "rising" or "level"
 };
 
 class DiscretePid final : public Block {

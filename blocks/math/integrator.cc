@@ -15,7 +15,7 @@ const ParameterTable<IntegratorSettings>& Table() {
       {Field("x0", &S::x0, "", "the initial value: one value for all elements, or one per element"),
        Field("width", &S::width, "", "the width of u and y").Rule(PortWidth()),
        Field("reset", &S::reset, "", "reset x when input reset crosses zero in this direction")
-           .Rule(OneOf({"none", "rising", "falling", "either"}))
+           .Rule(ResetCrossing::Directions())
            .Structural(),
        Field("reset_value", &S::reset_value, "",
              "what x is reset to: the parameter x0, or the input xr")
@@ -31,7 +31,7 @@ constexpr int kCrossingsPerElement = 3;  // x - upper, x - lower, u
 }  // namespace
 
 Integrator::Integrator(const IntegratorSettings& settings)
-    : Block(Table().block_type()), settings_(Table().Check(settings)) {
+    : Block(Table().block_type()), settings_(Table().Check(settings)), trigger_(settings_.reset) {
   const IntegratorSettings& s = settings_;
   x0_ = BroadcastInitial(type(), ToEigen(s.x0), s.width, "x0");
   if (!(s.lower < s.upper)) {
@@ -49,7 +49,7 @@ Integrator::Integrator(const IntegratorSettings& settings)
   }
   DeclareContinuousState(x0_);
   u_ = DeclareInput("u", s.width);
-  if (s.reset != "none") reset_ = DeclareInput("reset");
+  if (trigger_.enabled()) reset_ = DeclareInput("reset");
   if (s.reset_value == "input") xr_ = DeclareInput("xr", s.width);
   DeclareOutput("y", s.width, "", Feedthrough::None());
   trigger_crossing_ = limited() ? kCrossingsPerElement * s.width : 0;
@@ -83,16 +83,6 @@ bool Integrator::HeldAtLower(const Context& context, int element) const {
   return context.mode(k + 1) <= 0 && context.mode(k + 2) < 0;
 }
 
-bool Integrator::Triggered(const Context& context) const {
-  if (reset_ < 0) return false;
-  const double before = context.previous_mode(trigger_crossing_);
-  const double now = context.mode(trigger_crossing_);
-  const bool rising = before < 0 && now >= 0;
-  const bool falling = before > 0 && now <= 0;
-  const std::string& direction = settings_.reset;
-  return (rising && direction != "falling") || (falling && direction != "rising");
-}
-
 void Integrator::CalcOutput(int, const Context& context, VectorRef output) const {
   output = context.continuous_state();
 }
@@ -120,7 +110,7 @@ void Integrator::CalcZeroCrossings(const Context& context, VectorRef functions) 
 }
 
 bool Integrator::CalcStateReset(const Context& context, VectorRef state) const {
-  if (Triggered(context)) {
+  if (reset_ >= 0 && trigger_.Fired(context, trigger_crossing_)) {
     if (xr_ >= 0) {
       state = context.input(xr_);
     } else {

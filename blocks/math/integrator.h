@@ -4,10 +4,9 @@
 //
 //   dx/dt = u,   x(0) = x0,   y = x
 //
-// Reset (reset = rising, falling or either): when the trigger input r crosses zero in that
-// direction (rising: from below zero to zero or above; falling: the reverse), x jumps to the reset
-// value, x0 or the input xr (reset_value = input), clipped to the limits. The trigger is a zero
-// crossing g = r, so the jump lands at the located crossing and the solver restarts from it.
+// Reset (reset = rising, falling or either; blocks/math/reset_crossing.h): when the trigger
+// input r crosses zero in that direction, x jumps to the reset value, x0 or the input xr
+// (reset_value = input), clipped to the limits, at the located crossing.
 //
 // Limits (lower, upper; infinite by default): x stays in [lower, upper]. On reaching upper
 // (crossing g = x - upper) x is held there with dx/dt = 0 while u > 0, and leaves as soon as u
@@ -24,6 +23,7 @@
 #include <string>
 #include <vector>
 
+#include "blocks/math/reset_crossing.h"
 #include "core/block.h"
 #include "core/block_type.h"
 
@@ -53,10 +53,10 @@ class Integrator final : public Block {
   bool limited() const;
   bool HeldAtUpper(const Context& context, int element) const;
   bool HeldAtLower(const Context& context, int element) const;
-  bool Triggered(const Context& context) const;
 
   IntegratorSettings settings_;
   Eigen::VectorXd x0_;
+  ResetCrossing trigger_;
   int u_;
   int reset_ = -1;  // the trigger port, or -1
   int xr_ = -1;     // the reset value port, or -1

@@ -11,13 +11,22 @@
 //
 // from x_i = x_f = 0. Zero crossings v - upper, v - lower and Ki e choose the limited branch
 // and the clamping from their modes (as Saturation does), so an adaptive solver steps onto the
-// switches. A reset of the integral from an input needs the engine's state reset, which this
-// block does not have yet; DiscretePid has one.
+// switches.
 //
-// Ports: inputs r (reference), y (measurement) and, with tracking on, track -> output u
-// (feedthrough from r and y).
+// Reset (reset = rising, falling or either): when the input reset crosses zero in that
+// direction, the engine's reset map jumps the state as Integrator's reset does (the same trigger,
+// blocks/math/reset_crossing.h, located as a zero crossing):
+//
+//   x_i = 0,   x_f = c r - y      (so neither the integral nor the derivative kicks)
+//
+// A PI's u thus jumps by minus the integral it had: -Ki e t_r for a constant error e from 0 on,
+// reset at t_r.
+//
+// Ports: inputs r (reference), y (measurement), with tracking on track, with a reset reset
+// -> output u (feedthrough from r and y; track and reset do not feed through).
 
 #include "blocks/math/pid_settings.h"
+#include "blocks/math/reset_crossing.h"
 #include "core/block.h"
 #include "core/block_type.h"
 
@@ -31,6 +40,7 @@ class Pid final : public Block {
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
   void CalcDerivatives(const Context& context, VectorRef derivatives) const override;
   void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
+  bool CalcStateReset(const Context& context, VectorRef state) const override;
 
  private:
   // v, the output before the limits.
@@ -39,9 +49,11 @@ class Pid final : public Block {
   double Limited(const Context& context, double v) const;
 
   PidLaw law_;
+  ResetCrossing trigger_;
   int r_;
   int y_;
   int track_ = -1;
+  int reset_ = -1;
 };
 
 }  // namespace blocksim

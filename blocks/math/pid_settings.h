@@ -39,6 +39,9 @@ struct PidSettings {
   double Kb = 1;                     // back-calculation gain [1/s]
   std::string tracking = "off";      // "on" adds the track input
   double Kt = 1;                     // tracking gain [1/s]
+  // When the reset input restarts the integral: "none" (no input), or the trigger's choices of
+  // each time domain (Pid: rising, falling, either; DiscretePid: rising, level).
+  std::string reset = "none";
 };
 
 enum class AntiWindup { kNone, kBackCalculation, kClamping };

@@ -115,6 +115,55 @@ TEST_P(PidDiagram, AntiWindupLeavesSaturationWhenTheHandComputationSays) {
               2 + 4 * std::log((x_i2 + 2.5) / 4), 2e-4);
 }
 
+// A PID on constant r and y = 0, its reset input stepping from -1 to 1 at t = 1.
+testing::RunResult RunWithReset(const SimulatorConfig& config, const PidSettings& pid, double r) {
+  Diagram d("reset");
+  d.Add<Constant>("r", ConstantSettings{.value = {r}});
+  d.Add<Constant>("y", ConstantSettings{.value = {0}});
+  d.Add<Step>("trigger", StepSettings{.time = 1, .before = -1, .after = 1});
+  d.Add<Pid>("pid", pid);
+  d.Connect("r.y", "pid.r");
+  d.Connect("y.y", "pid.y");
+  d.Connect("trigger.y", "pid.reset");
+  return RunDiagram(std::move(d), config, {{"pid.u", -1, "u"}});
+}
+
+TEST_P(PidDiagram, AResetRestartsTheIntegralFromZero) {
+  // PI, P = 2, I = 3, on the constant error e = 1: x_i = 3t, u = 2 + 3t. The trigger rises
+  // through zero at t = 1, so x_i returns to 0 and u jumps from 2 + 3 = 5 to 2 there (by
+  // -Ki e t_r = -3); after it u = 2 + 3 (t - 1). A falling trigger direction ignores the rise.
+  for (const std::string direction : {"rising", "either", "falling"}) {
+    SCOPED_TRACE(direction);
+    const auto result = RunWithReset(Settings(2, 0.01), {.P = 2, .I = 3, .reset = direction}, 1);
+    const bool resets = direction != "falling";
+    for (size_t row = 0; row < result.log.rows(); ++row) {
+      const double t = result.log.times()[row], u = result.log.value(row, 0);
+      // At t = 1 the row may be the instant before the reset (5) or after it (2).
+      if (resets && std::abs(t - 1) < 1e-9) {
+        EXPECT_TRUE(std::abs(u - 5) < 1e-9 || std::abs(u - 2) < 1e-9) << "u = " << u;
+        continue;
+      }
+      EXPECT_NEAR(u, t < 1 || !resets ? 2 + 3 * t : 2 + 3 * (t - 1), 1e-9) << "t = " << t;
+    }
+  }
+}
+
+TEST_P(PidDiagram, AResetRestartsTheFilterSoTheDerivativeDoesNotKick) {
+  // r = 4, y = 0, P = 2, I = 1, D = 0.5, N = 2, c = 0.25: e_p = e = 4 and e_d = c r = 1, so
+  //   x_i = 4t,  x_f = 1 - e^(-2t),  D part Kd N (e_d - x_f) = e^(-2t),  u = 8 + 4t + e^(-2t).
+  // The reset at t = 1 sets x_i = 0 and x_f = e_d = 1, where x_f then stays: u = 8 + 4 (t - 1).
+  const auto result = RunWithReset(
+      Settings(2, 0.01), {.P = 2, .I = 1, .D = 0.5, .N = 2, .c = 0.25, .reset = "rising"}, 4);
+  for (size_t row = 0; row < result.log.rows(); ++row) {
+    const double t = result.log.times()[row], u = result.log.value(row, 0);
+    if (std::abs(t - 1) < 1e-9) {  // the instant before the reset or after it
+      EXPECT_TRUE(std::abs(u - 12 - std::exp(-2.0)) < 1e-8 || std::abs(u - 8) < 1e-8) << u;
+      continue;
+    }
+    EXPECT_NEAR(u, t < 1 ? 8 + 4 * t + std::exp(-2 * t) : 8 + 4 * (t - 1), 1e-8) << "t = " << t;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Solvers, PidDiagram, ::testing::Values("rk4", "dopri5"));
 
 TEST(Pid, TrackingDrivesTheIntegralTowardsTheTrackInput) {
@@ -127,6 +176,15 @@ TEST(Pid, TrackingDrivesTheIntegralTowardsTheTrackInput) {
   EXPECT_FALSE(pid.output_port(0).feedthrough.DependsOn(pid.FindInput("track")));
 }
 
+TEST(Pid, AResetIsAnInputReadAtEventsOnly) {
+  const Pid pid(PidSettings{.I = 1, .reset = "either"});
+  EXPECT_TRUE(pid.has_state_reset());
+  EXPECT_EQ(pid.num_zero_crossings(), 4);  // v - upper, v - lower, Ki e, the trigger
+  EXPECT_EQ(pid.input_port(2).name, "reset");
+  EXPECT_FALSE(pid.output_port(0).feedthrough.DependsOn(2));
+  EXPECT_FALSE(Pid(PidSettings{}).has_state_reset());
+}
+
 TEST(Pid, RejectsBadParameters) {
   using testing::ExpectParameterError;
   ExpectParameterError([] { Pid(PidSettings{.lower = 1, .upper = 0}); }, "lower", "below upper");
@@ -135,6 +193,7 @@ TEST(Pid, RejectsBadParameters) {
   ExpectParameterError([] { Pid(PidSettings{.anti_windup = "yes"}); }, "anti_windup",
                        "must be one of");
   ExpectParameterError([] { Pid(PidSettings{.Kb = -1}); }, "Kb", "non-negative");
+  ExpectParameterError([] { Pid(PidSettings{.reset = "level"}); }, "reset", "must be one of");
 }
 
 }  // namespace
