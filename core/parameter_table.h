@@ -72,6 +72,11 @@ class ParameterField {
     spec_.tunable = false;
     return std::move(*this);
   }
+  // A text that names a file (ParameterSpec::path).
+  ParameterField&& Path() && {
+    spec_.path = true;
+    return std::move(*this);
+  }
 
   const std::string& name() const { return spec_.name; }
 

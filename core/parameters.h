@@ -29,6 +29,9 @@ struct ParameterSpec {
   std::string help;
   std::string rule;      // what the value must obey ("must be positive"), for the docs
   bool tunable = false;  // a run may change it without a new compile (widths and orders may not)
+  // A text that names a file: the loader takes a relative one from the folder of the diagram or
+  // model file that names it, as it takes a model's src.
+  bool path = false;
 };
 
 // Named parameter values. Accessors throw ParameterError naming the parameter when it is

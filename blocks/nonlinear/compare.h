@@ -3,6 +3,9 @@
 //
 //   y_i = 1 if u_i <op> constant, else 0,   <op> one of ==, !=, <, <=, >, >=
 //
+// Each relation has a word too, eq, ne, lt, le, gt, ge, so that a diagram need not write < as
+// &lt; in XML: relation="lt" is relation="&lt;".
+//
 // Each element is a zero crossing g_i = u_i - constant and the relation is read from its mode
 // (held since the start of the major step), so the output jumps only at a located crossing.
 //
@@ -16,7 +19,7 @@
 namespace blocksim {
 
 struct CompareSettings {
-  std::string relation = ">=";  // ==, !=, <, <=, >, >=
+  std::string relation = ">=";  // ==, !=, <, <=, >, >= or eq, ne, lt, le, gt, ge
   double constant = 0;
   int width = 1;  // n
 };

@@ -10,9 +10,11 @@ const ParameterTable<FromFileSettings>& Table() {
   static const ParameterTable<S> table(
       "FromFile",
       {Field("file", &S::file, "",
-             "the CSV file (from the working directory): time, then one column per element of y")
+             "the CSV file (relative to the diagram's folder): time, then one column per element "
+             "of y")
            .Rule({{}, [](const std::string& v) { return !v.empty(); }, "must be a file name"})
-           .Required(),
+           .Required()
+           .Path(),
        Field("method", &S::method, "", "\"linear\" between the rows, or \"hold\"")
            .Rule(OneOf({"linear", "hold"}))});
   return table;
@@ -24,15 +26,16 @@ FromFile::FromFile(const FromFileSettings& settings)
     : TimeTableSource(Table().block_type(), Table().Check(settings).method == "hold") {
   std::vector<double> times;
   std::vector<double> values;
-  const std::vector<std::vector<double>> rows = ReadCsvRows(type(), "file", settings.file);
-  const int width = static_cast<int>(rows.front().size()) - 1;
+  const std::vector<CsvRow> rows = ReadCsvRows(type(), "file", settings.file);
+  const int width = static_cast<int>(rows.front().values.size()) - 1;
   if (width < 1) {
     FailParameter(type(), "file",
                   "needs a time column and at least one value column: '" + settings.file + "'");
   }
-  for (const std::vector<double>& row : rows) {
-    times.push_back(row[0]);
-    values.insert(values.end(), row.begin() + 1, row.end());
+  CheckColumnIncreases(type(), "file", settings.file, rows, 0);
+  for (const CsvRow& row : rows) {
+    times.push_back(row.values[0]);
+    values.insert(values.end(), row.values.begin() + 1, row.values.end());
   }
   SetTable(std::move(times), std::move(values), width, "file", "file");
 }

@@ -6,8 +6,9 @@
 //   y = r_0 before t_0 and r_(n-1) from t_(n-1) on
 //
 // The file is read when the block is built (blocks/tables/csv_table.h: a header line is
-// allowed, a bad value or row is reported with the file and line). Every t_i is a time event
-// (blocks/sources/time_table_source.h).
+// allowed; a bad value or row, or a time not above the one before, is reported with the file's
+// line and column). A diagram names the file relative to its own folder. Every t_i is a time
+// event (blocks/sources/time_table_source.h).
 //
 // Ports: output y (width m, the file's columns after the time).
 

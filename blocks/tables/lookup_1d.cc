@@ -14,9 +14,9 @@ const ParameterTable<Lookup1DSettings>& Table() {
       {Field("breakpoints", &S::breakpoints, "", "the inputs x_i, strictly increasing"),
        Field("table", &S::table, "", "the outputs y_i, one per breakpoint"),
        Field("file", &S::file, "",
-             "a CSV file (from the working directory) whose first two columns are x and y, instead "
-             "of "
-             "breakpoints and table"),
+             "a CSV file (relative to the diagram's folder) whose first two columns are x and y, "
+             "instead of breakpoints and table")
+           .Path(),
        Field("method", &S::method, "", "\"linear\" interpolation, or \"hold\" y_i up to x_(i+1)")
            .Rule(OneOf({"linear", "hold"})),
        Field("beyond", &S::beyond, "", "beyond the ends: \"clip\" or \"extrapolate\" (linear)")
@@ -36,10 +36,12 @@ Lookup1D::Lookup1D(const Lookup1DSettings& settings)
   if (!settings.file.empty()) {
     x_.clear();
     y_.clear();
-    for (const std::vector<double>& row : ReadCsvRows(type(), "file", settings.file)) {
-      if (row.size() < 2) FailParameter(type(), "file", "needs two columns, x and y");
-      x_.push_back(row[0]);
-      y_.push_back(row[1]);
+    const std::vector<CsvRow> rows = ReadCsvRows(type(), "file", settings.file);
+    if (rows.front().values.size() < 2) FailParameter(type(), "file", "needs two columns, x and y");
+    CheckColumnIncreases(type(), "file", settings.file, rows, 0);
+    for (const CsvRow& row : rows) {
+      x_.push_back(row.values[0]);
+      y_.push_back(row.values[1]);
     }
   }
   CheckBreakpoints(type(), source, x_);

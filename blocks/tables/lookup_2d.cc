@@ -15,8 +15,9 @@ const ParameterTable<Lookup2DSettings>& Table() {
        Field("columns", &S::columns, "", "the breakpoints of u2, strictly increasing"),
        Field("table", &S::table, "", "the outputs, row by row (one row per u1 breakpoint)"),
        Field("file", &S::file, "",
-             "a CSV file (from the working directory): column breakpoints after one ignored number "
-             "in the first row, then a row breakpoint and its outputs per row"),
+             "a CSV file (relative to the diagram's folder): column breakpoints after one ignored "
+             "number in the first row, then a row breakpoint and its outputs per row")
+           .Path(),
        Field("beyond", &S::beyond, "", "beyond the ends: \"clip\" or \"extrapolate\"")
            .Rule(OneOf(BeyondChoices()))});
   return table;
@@ -32,19 +33,23 @@ Lookup2D::Lookup2D(const Lookup2DSettings& settings)
       extrapolate_(settings.beyond == "extrapolate") {
   const bool from_file = !settings.file.empty();
   if (from_file) {
-    const std::vector<std::vector<double>> lines = ReadCsvRows(type(), "file", settings.file);
-    if (lines.size() < 3 || lines.front().size() < 3) {
+    const std::vector<CsvRow> lines = ReadCsvRows(type(), "file", settings.file);
+    if (lines.size() < 3 || lines.front().values.size() < 3) {
       FailParameter(type(), "file",
                     "needs a row of column breakpoints and at least two rows of the table, each "
                     "with at least two values after its breakpoint: '" +
                         settings.file + "'");
     }
-    columns_.assign(lines.front().begin() + 1, lines.front().end());
+    CheckRowIncreases(type(), "file", settings.file, lines.front(), 1);
+    CheckColumnIncreases(type(), "file", settings.file, {lines.begin() + 1, lines.end()}, 0);
+    const std::vector<double>& columns = lines.front().values;
+    columns_.assign(columns.begin() + 1, columns.end());
     rows_.clear();
     table_.clear();
     for (size_t r = 1; r < lines.size(); ++r) {
-      rows_.push_back(lines[r][0]);
-      table_.insert(table_.end(), lines[r].begin() + 1, lines[r].end());
+      const std::vector<double>& row = lines[r].values;
+      rows_.push_back(row[0]);
+      table_.insert(table_.end(), row.begin() + 1, row.end());
     }
   }
   CheckBreakpoints(type(), from_file ? "file" : "rows", rows_);

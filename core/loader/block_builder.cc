@@ -1,6 +1,7 @@
 #include "core/loader/block_builder.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "core/base/join_names.h"
 #include "core/loader/seed.h"
@@ -9,9 +10,13 @@ namespace blocksim {
 namespace {
 
 ParameterValue Evaluate(const ParameterSpec& spec, const Argument& argument, const Scope& scope,
-                        const Origin& origin, const std::string& what) {
+                        const Origin& origin, const std::string& what, const std::string& folder) {
   switch (spec.kind) {
     case ParameterKind::kText:
+      // An absolute path stays as it is (operator/ keeps it); an empty one stays empty.
+      if (spec.path && !argument.text.empty()) {
+        return (std::filesystem::path(folder) / argument.text).lexically_normal().string();
+      }
       return argument.text;
     case ParameterKind::kVector:
       return EvaluateVector(argument.text, scope, origin, what);
@@ -30,7 +35,8 @@ ParameterValue Evaluate(const ParameterSpec& spec, const Argument& argument, con
 }  // namespace
 
 BuiltBlock BuildBlock(const BlockSpec& spec, const std::string& full_name, const Scope& scope,
-                      const BlockRegistry& registry, std::uint64_t run_seed) {
+                      const BlockRegistry& registry, std::uint64_t run_seed,
+                      const std::string& folder) {
   const std::string block = "block '" + full_name + "'";
   // The registry's and the type's errors, at the block's element.
   const BlockType* type = nullptr;
@@ -40,7 +46,7 @@ BuiltBlock BuildBlock(const BlockSpec& spec, const std::string& full_name, const
     for (const Argument& argument : spec.arguments) {
       given.Set(argument.name,
                 Evaluate(type->Parameter(argument.name), argument, scope, spec.origin,
-                         block + ": parameter '" + argument.name + "'"));
+                         block + ": parameter '" + argument.name + "'", folder));
     }
   } catch (const ParameterError& e) {
     if (!e.origin().where.empty()) throw;

@@ -1,8 +1,10 @@
 #pragma once
 // Builds one leaf block from its <block> element. Each attribute becomes a parameter of the
 // kind its type declares: numbers, integers and vectors are expressions over the file's
-// parameters, text is taken literally. A `seed` parameter left unset gets a seed derived from
-// the run's (seed.h). The registry then checks and completes the parameters and makes the block.
+// parameters, text is taken literally, and a relative path (a text the type marks as one) is
+// taken from `folder`, the folder of the file that holds the element. A `seed` parameter left unset
+// gets a seed derived from the run's (seed.h). The registry then checks and completes the
+// parameters and makes the block.
 
 #include <cstdint>
 #include <memory>
@@ -25,6 +27,7 @@ struct BuiltBlock {
 // unknown type (with the closest registered name), an unknown or missing parameter, a value
 // that does not evaluate or has the wrong kind, and whatever the block's constructor rejects.
 BuiltBlock BuildBlock(const BlockSpec& spec, const std::string& full_name, const Scope& scope,
-                      const BlockRegistry& registry, std::uint64_t run_seed);
+                      const BlockRegistry& registry, std::uint64_t run_seed,
+                      const std::string& folder);
 
 }  // namespace blocksim

@@ -1,6 +1,7 @@
 #include "core/loader/diagram_builder.h"
 
 #include <algorithm>
+#include <filesystem>
 
 #include "core/base/join_names.h"
 #include "core/loader/block_builder.h"
@@ -59,7 +60,8 @@ Diagram DiagramBuilder::BuildFile(const DiagramSpec& spec, const Scope& scope,
     if (block.is_model()) {
       AddModelBlock(diagram, source_.Model(written), block, scope, full_name);
     } else {
-      BuiltBlock built = BuildBlock(block, full_name, scope, registry_, run_seed_);
+      BuiltBlock built = BuildBlock(block, full_name, scope, registry_, run_seed_,
+                                    std::filesystem::path(spec.path).parent_path().string());
       diagram.Add(block.name, std::move(built.block), std::move(built.recipe), block.origin);
       instances_.push_back(std::move(built.instance));
     }

@@ -2,6 +2,7 @@
 blocksim_test(NAME library_block_tests
   SOURCES
     bad_parameters_test.cc
+    diagram_files_test.cc
     example_diagrams_test.cc
     fcn_test.cc
     math_blocks_test.cc

@@ -164,6 +164,23 @@ TEST(Compare, EveryRelationOnItsSide) {
   EXPECT_EQ(holds(">=", 1), 0);
 }
 
+TEST(Compare, EachWordIsItsSymbol) {
+  auto output = [](const std::string& relation, double u) {
+    const Compare c(CompareSettings{.relation = relation, .constant = 2});
+    return BlockHarness(c).SetInput(0, u).SetModesFromZeroCrossings().OutputValue(0);
+  };
+  for (const auto& [word, symbol] : {std::pair{"eq", "=="},
+                                     {"ne", "!="},
+                                     {"lt", "<"},
+                                     {"le", "<="},
+                                     {"gt", ">"},
+                                     {"ge", ">="}}) {
+    for (double u : {1.0, 2.0, 3.0}) {
+      EXPECT_EQ(output(word, u), output(symbol, u)) << word << " at u = " << u;
+    }
+  }
+}
+
 TEST(LogicalOperator, TruthTables) {
   auto logic = [](const std::string& op, std::initializer_list<double> inputs) {
     const LogicalOperator block(

@@ -17,6 +17,7 @@
 #include "core/block_harness.h"
 #include "tests/blocks/block_test_util.h"
 #include "tests/blocks/library/run_util.h"
+#include "tests/support/scratch_dir.h"
 
 namespace blocksim {
 namespace {
@@ -138,6 +139,14 @@ TEST(SourceBlocks, RejectBadParameters) {
       "times", "must increase strictly");
   ExpectParameterError([] { FromFile(FromFileSettings{.file = "/nonexistent.csv"}); }, "file",
                        "cannot be opened");
+}
+
+TEST(FromFile, ATimeNotAfterTheOneBeforeIsNamedAtItsLine) {
+  // The header is line 1 and a comment line 3, so the third data row, time 1 again, is line 5.
+  const test_support::ScratchDir files;
+  const std::string path = files.Write("series.csv", "t, y\n0, 1\n# held\n1, 2\n1, 3\n");
+  ExpectParameterError([&] { FromFile(FromFileSettings{.file = path}); }, "file",
+                       path + ":5: column 1: 1 must be above 1 (line 4)");
 }
 
 }  // namespace

@@ -127,8 +127,18 @@ TEST_F(CsvTables, BadFilesAreNamedWithTheirLine) {
   const std::string short_row = Write("r.csv", "0,0\n1\n");
   ExpectParameterError([&] { Lookup1D({.file = short_row}); }, "file",
                        short_row + ":2: 1 values, but the first row has 2");
-  const std::string unordered = Write("o.csv", "0,0\n2,1\n1,3\n");
-  ExpectParameterError([&] { Lookup1D({.file = unordered}); }, "file", "must increase strictly");
+  // Breakpoints out of order: named at the file's line and column, with the line before.
+  const std::string unordered = Write("o.csv", "x,y\n0,0\n2,1\n\n1,3\n");
+  ExpectParameterError([&] { Lookup1D({.file = unordered}); }, "file",
+                       unordered +
+                           ":5: column 1: 1 must be above 2 (line 3): the breakpoints "
+                           "must increase strictly");
+  const std::string rows = Write("r2.csv", "0, 0, 2\n1, 0, 20\n1, 1, 21\n");
+  ExpectParameterError([&] { Lookup2D({.file = rows}); }, "file",
+                       rows + ":3: column 1: 1 must be above 1 (line 2)");
+  const std::string columns = Write("c2.csv", "0, 2, 2\n0, 0, 20\n1, 1, 21\n");
+  ExpectParameterError([&] { Lookup2D({.file = columns}); }, "file",
+                       columns + ":1: column 3: 2 must be above 2 (column 2)");
   ExpectParameterError([&] { Lookup1D({.file = "/nonexistent/t.csv"}); }, "file",
                        "cannot be opened: '/nonexistent/t.csv'");
   const std::string empty = Write("e.csv", "# nothing\n");
