@@ -15,8 +15,13 @@ const ParameterTable<TransportDelaySettings>& Table() {
       "TransportDelay",
       {Field("delay", &S::delay, "s", "the delay").Rule(Positive()),
        Field("initial", &S::initial, "", "y until the input at the start has come through"),
-       Field("max_delay", &S::max_delay, "s", "the history kept, at least delay; 0 for delay")
-           .Rule(NonNegative())});
+       Field("max_delay", &S::max_delay, "s",
+             "the history kept and the bound of input d, at least delay; 0 for delay")
+           .Rule(NonNegative()),
+       Field("delay_from", &S::delay_from, "",
+             "parameter (the delay above) or input (input d, clipped to [0, max_delay])")
+           .Rule(OneOf({"parameter", "input"}))
+           .Structural()});
   return table;
 }
 
@@ -37,7 +42,8 @@ struct DelayWorkspace final : Workspace {
 }  // namespace
 
 TransportDelay::TransportDelay(const TransportDelaySettings& settings)
-    : Block(Table().block_type()), settings_(Table().Check(settings)) {
+    : WorkspaceBlock(Table().block_type(), std::type_identity<DelayWorkspace>{}),
+      settings_(Table().Check(settings)) {
   if (settings_.max_delay == 0) settings_.max_delay = settings_.delay;
   if (settings_.max_delay < settings_.delay) {
     FailParameter(type(), "max_delay",
@@ -45,19 +51,18 @@ TransportDelay::TransportDelay(const TransportDelaySettings& settings)
                       " and delay = " + FormatNumber(settings_.delay));
   }
   u_ = DeclareInput("u");
-  DeclareOutput("y", 1, "", Feedthrough::None());
+  if (settings_.delay_from == "input") d_ = DeclareInput("d", 1, "s");
+  DeclareOutput("y", 1, "", d_ < 0 ? Feedthrough::None() : Feedthrough::Of({d_}));
   DeclareZeroCrossings(1);
 }
 
 BlockType TransportDelay::Describe() {
   return DescribeBlock<TransportDelay>(
       Table(), BlockCategory::kMath,
-      "Its input delayed by a fixed time, from a history interpolated linearly.",
-      "y(t) = u(t - delay), initial before the start's input has come through");
-}
-
-std::unique_ptr<Workspace> TransportDelay::MakeWorkspace() const {
-  return std::make_unique<DelayWorkspace>();
+      "Its input delayed by a fixed time or by a second input, from a history interpolated "
+      "linearly.",
+      "y(t) = u(t - delay), initial before the start's input has come through; "
+      "delay = clip(d(t), 0, max_delay) with delay_from = input");
 }
 
 bool TransportDelay::AdvanceMajorStep(const Context& context) const {
@@ -78,7 +83,7 @@ void TransportDelay::CalcOutput(int, const Context& context, VectorRef output) c
     output[0] = settings_.initial;
     return;
   }
-  const double past = std::max(context.time() - settings_.delay, history.front().time);
+  const double past = std::max(context.time() - Delay(context), history.front().time);
   if (past >= history.back().time) {
     output[0] = history.back().value;
     return;
@@ -93,7 +98,12 @@ void TransportDelay::CalcOutput(int, const Context& context, VectorRef output) c
 void TransportDelay::CalcZeroCrossings(const Context& context, VectorRef functions) const {
   const double start = context.workspace<DelayWorkspace>().start;
   // Before the first major step the start is the time being evaluated.
-  functions[0] = -settings_.delay + (std::isnan(start) ? 0 : context.time() - start);
+  functions[0] = -Delay(context) + (std::isnan(start) ? 0 : context.time() - start);
+}
+
+double TransportDelay::Delay(const Context& context) const {
+  if (d_ < 0) return settings_.delay;
+  return std::clamp(context.input_value(d_), 0.0, settings_.max_delay);
 }
 
 }  // namespace blocksim
