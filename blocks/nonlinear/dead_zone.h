@@ -5,9 +5,8 @@
 //   y = u - lower   if u < lower
 //   y = 0           otherwise
 //
-// As in Saturation, each element has the zero crossings g_(2i) = u_i - upper and
-// g_(2i+1) = u_i - lower and the branch follows their held modes, so the slope change is
-// located rather than stepped over.
+// The branch is the element's side of the band (band.h, as in Saturation), so the slope change
+// is located rather than stepped over.
 //
 // Ports: input u (width n) -> output y (width n; feedthrough from u).
 

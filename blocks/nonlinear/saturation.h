@@ -6,10 +6,8 @@
 //   y = lower   if u < lower
 //   y = u       otherwise
 //
-// Each element has two zero crossings, g_(2i) = u_i - upper and g_(2i+1) = u_i - lower, and the
-// branch is chosen from their modes (held since the start of the major step): upper if the
-// first is +1, lower if the second is -1, u otherwise. The output is therefore continuous in u
-// within a step, and the engine moves the switch to the located crossing.
+// The branch is the element's side of the band, from the modes of its crossings u_i - upper and
+// u_i - lower (band.h), so the engine moves each switch to the located crossing.
 //
 // Ports: input u (width n, any unit) -> output y (width n, any unit; feedthrough from u).
 

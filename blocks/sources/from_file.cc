@@ -10,8 +10,8 @@ const ParameterTable<FromFileSettings>& Table() {
   static const ParameterTable<S> table(
       "FromFile",
       {Field("file", &S::file, "",
-             "the CSV file (relative to the diagram's folder): time, then one column per element "
-             "of y")
+             "the CSV file (from the folder of the diagram or model naming it): time, then one "
+             "column per element of y")
            .Rule({{}, [](const std::string& v) { return !v.empty(); }, "must be a file name"})
            .Required()
            .Path(),
@@ -43,8 +43,7 @@ FromFile::FromFile(const FromFileSettings& settings)
 BlockType FromFile::Describe() {
   return DescribeBlock<FromFile>(
       Table(), BlockCategory::kSources,
-      "A source read from a CSV time series (time, then one column per element), linear or "
-      "held.",
+      "A source read from a CSV time series (time, then one column per element), linear or held.",
       "y = the file's row at t, interpolated linearly between rows or held; the end rows beyond "
       "the ends",
       {{"file", std::string("diagrams/examples/speed_profile.csv")}});

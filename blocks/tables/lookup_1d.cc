@@ -14,8 +14,8 @@ const ParameterTable<Lookup1DSettings>& Table() {
       {Field("breakpoints", &S::breakpoints, "", "the inputs x_i, strictly increasing"),
        Field("table", &S::table, "", "the outputs y_i, one per breakpoint"),
        Field("file", &S::file, "",
-             "a CSV file (relative to the diagram's folder) whose first two columns are x and y, "
-             "instead of breakpoints and table")
+             "a CSV file (from the folder of the diagram or model naming it) whose first two "
+             "columns are x and y, instead of breakpoints and table")
            .Path(),
        Field("method", &S::method, "", "\"linear\" interpolation, or \"hold\" y_i up to x_(i+1)")
            .Rule(OneOf({"linear", "hold"})),
@@ -55,8 +55,8 @@ BlockType Lookup1D::Describe() {
   return DescribeBlock<Lookup1D>(
       Table(), BlockCategory::kTables,
       "A function of one input given as a table (inline or a CSV file), interpolated or held.",
-      "linear: y = y_i + (u - x_i) / (x_(i+1) - x_i) (y_(i+1) - y_i); hold: y = y_i for x_i <= u "
-      "< x_(i+1); beyond the ends clipped or extrapolated");
+      "linear: y = y_i + (u - x_i) / (x_(i+1) - x_i) (y_(i+1) - y_i); hold: y = y_i for x_i <= u < "
+      "x_(i+1); beyond the ends clipped or extrapolated");
 }
 
 void Lookup1D::CalcOutput(int, const Context& context, VectorRef output) const {

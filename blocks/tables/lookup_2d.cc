@@ -15,8 +15,9 @@ const ParameterTable<Lookup2DSettings>& Table() {
        Field("columns", &S::columns, "", "the breakpoints of u2, strictly increasing"),
        Field("table", &S::table, "", "the outputs, row by row (one row per u1 breakpoint)"),
        Field("file", &S::file, "",
-             "a CSV file (relative to the diagram's folder): column breakpoints after one ignored "
-             "number in the first row, then a row breakpoint and its outputs per row")
+             "a CSV file (from the folder of the diagram or model naming it): column breakpoints "
+             "after one ignored number in the first row, then a row breakpoint and its outputs per "
+             "row")
            .Path(),
        Field("beyond", &S::beyond, "", "beyond the ends: \"clip\" or \"extrapolate\"")
            .Rule(OneOf(BeyondChoices()))});
@@ -64,10 +65,9 @@ Lookup2D::Lookup2D(const Lookup2DSettings& settings)
 BlockType Lookup2D::Describe() {
   return DescribeBlock<Lookup2D>(
       Table(), BlockCategory::kTables,
-      "A function of two inputs given as a table (inline or a CSV file), interpolated "
-      "bilinearly.",
-      "y = (1-a)(1-b) T(i,j) + a (1-b) T(i+1,j) + (1-a) b T(i,j+1) + a b T(i+1,j+1), a and b "
-      "the fractions of u1 and u2 along their cells");
+      "A function of two inputs given as a table (inline or a CSV file), interpolated bilinearly.",
+      "y = (1-a)(1-b) T(i,j) + a (1-b) T(i+1,j) + (1-a) b T(i,j+1) + a b T(i+1,j+1), a and b the "
+      "fractions of u1 and u2 along their cells");
 }
 
 void Lookup2D::CalcOutput(int, const Context& context, VectorRef output) const {
