@@ -36,6 +36,7 @@ blocksim_library(NAME blocks
     indices/performance_index.cc
     math/abs.cc
     math/demux.cc
+    math/element_sign.cc
     math/fcn.cc
     math/gain.cc
     math/integrator.cc
@@ -45,11 +46,13 @@ blocksim_library(NAME blocks
     math/pid.cc
     math/pid_settings.cc
     math/product.cc
+    math/reset_crossing.cc
     math/state_space.cc
     math/sum.cc
     math/transfer_function.cc
     math/transport_delay.cc
     nonlinear/backlash.cc
+    nonlinear/band.cc
     nonlinear/compare.cc
     nonlinear/dead_zone.cc
     nonlinear/logical_operator.cc
@@ -70,6 +73,7 @@ blocksim_library(NAME blocks
     sources/constant.cc
     sources/from_file.cc
     sources/gaussian_noise.cc
+    sources/noise_source.cc
     sources/pulse.cc
     sources/ramp.cc
     sources/signal.cc

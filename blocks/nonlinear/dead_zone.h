@@ -5,13 +5,12 @@
 //   y = u - lower   if u < lower
 //   y = 0           otherwise
 //
-// As in Saturation, each element has the zero crossings g_(2i) = u_i - upper and
-// g_(2i+1) = u_i - lower and the branch follows their held modes, so the slope change is
-// located rather than stepped over.
+// The branch is the element's side of the band (band.h, as in Saturation), so the slope change
+// is located rather than stepped over.
 //
 // Ports: input u (width n) -> output y (width n; feedthrough from u).
 
-#include "core/block.h"
+#include "blocks/nonlinear/band.h"
 #include "core/block_type.h"
 
 namespace blocksim {
@@ -23,17 +22,12 @@ struct DeadZoneSettings {
   int width = 1;  // n
 };
 
-class DeadZone final : public Block {
+class DeadZone final : public BandBlock {
  public:
   explicit DeadZone(const DeadZoneSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
-  void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
-
- private:
-  DeadZoneSettings settings_;
-  int u_;
 };
 
 }  // namespace blocksim

@@ -6,14 +6,12 @@
 //   y = lower   if u < lower
 //   y = u       otherwise
 //
-// Each element has two zero crossings, g_(2i) = u_i - upper and g_(2i+1) = u_i - lower, and the
-// branch is chosen from their modes (held since the start of the major step): upper if the
-// first is +1, lower if the second is -1, u otherwise. The output is therefore continuous in u
-// within a step, and the engine moves the switch to the located crossing.
+// The branch is the element's side of the band, from the modes of its crossings u_i - upper and
+// u_i - lower (band.h), so the engine moves each switch to the located crossing.
 //
 // Ports: input u (width n, any unit) -> output y (width n, any unit; feedthrough from u).
 
-#include "core/block.h"
+#include "blocks/nonlinear/band.h"
 #include "core/block_type.h"
 
 namespace blocksim {
@@ -25,17 +23,12 @@ struct SaturationSettings {
   int width = 1;  // n
 };
 
-class Saturation final : public Block {
+class Saturation final : public BandBlock {
  public:
   explicit Saturation(const SaturationSettings& settings);
   static BlockType Describe();
 
   void CalcOutput(int port, const Context& context, VectorRef output) const override;
-  void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
-
- private:
-  SaturationSettings settings_;
-  int u_;
 };
 
 }  // namespace blocksim
