@@ -18,6 +18,10 @@ constexpr Placement kUpperRight{1, 0}, kUpperLeft{0, 0}, kLowerLeft{0, 1}, kLowe
 // matplotlib's "best" candidates in its order: the corners, then the edge middles, then centre.
 constexpr Placement kCandidates[] = {kUpperRight, kUpperLeft, kLowerLeft, kLowerRight, {1, 0.5},
                                      {0, 0.5},    {0.5, 1},   {0.5, 0},   {0.5, 0.5}};
+// When each of those hides data, the places between them, in tenths of the slack: in Fig. 6(b)
+// the corners hold the curves' start and the reference, the middles touch the inset, and the
+// free area lies between.
+constexpr int kFinerSteps = 10;
 
 Rect Place(const Rect& area, double width, double height, Placement placement) {
   const double left = area.left + placement.fx * (area.width() - width);
@@ -84,12 +88,18 @@ std::optional<LegendLayout> LayoutLegend(const Axes& axes, const std::vector<Lin
     legend.box = Place(area, width, height, *fixed);
   } else {
     double best = std::numeric_limits<double>::infinity();
-    for (const Placement& candidate : kCandidates) {
+    const auto consider = [&](Placement candidate) {
       const Rect box = Place(area, width, height, candidate);
       const double cost = Cost(box, main, obstacles);
       if (cost < best) {
         best = cost;
         legend.box = box;
+      }
+    };
+    for (const Placement& candidate : kCandidates) consider(candidate);
+    for (int row = 0; row <= kFinerSteps && best > 0; ++row) {
+      for (int col = 0; col <= kFinerSteps && best > 0; ++col) {
+        consider({static_cast<double>(col) / kFinerSteps, static_cast<double>(row) / kFinerSteps});
       }
     }
   }

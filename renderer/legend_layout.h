@@ -1,7 +1,9 @@
 #pragma once
-// Legend size and placement. "Best" tries matplotlib's ten positions in matplotlib's order and
+// Legend size and placement. "Best" tries matplotlib's positions in matplotlib's order and
 // keeps the first that hides the least drawn data (vertices inside plus segments crossing the
-// box); a box over an inset costs more than any amount of data.
+// box); a box over an inset costs more than any amount of data. When every one of them hides
+// some, it goes on to a grid of positions between them, so that a legend covers data only where
+// no place in the plot is free.
 
 #include <optional>
 #include <vector>
