@@ -7,6 +7,7 @@ pkg_check_modules(GVC REQUIRED IMPORTED_TARGET libgvc)
 
 add_library(blocksim_app STATIC
   band_series.cc
+  bash_completion.cc
   block_docs.cc
   blocks_command.cc
   cli.cc
@@ -38,6 +39,7 @@ add_library(blocksim_app STATIC
   run_command.cc
   run_watch.cc
   runs_csv.cc
+  seed_warning.cc
   shard_manifest.cc
   slurm_script.cc
   stale_outputs.cc

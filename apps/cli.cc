@@ -8,6 +8,7 @@
 #include <optional>
 #include <string_view>
 
+#include "apps/bash_completion.h"
 #include "apps/blocks_command.h"
 #include "apps/draw_command.h"
 #include "apps/error_report.h"
@@ -45,15 +46,19 @@ const CLI::Validator kSeed(
     },
     "");
 
-// --stop T, --step H, --timeout S: CLI11's own range check would print the range's bounds as
-// 309-digit numbers.
-const CLI::Validator kPositiveSeconds(
-    [](std::string& text) -> std::string {
-      const std::optional<double> value = ParseNumber(text);
-      if (value && *value > 0 && std::isfinite(*value)) return "";
-      return "expected a positive number of seconds, got '" + text + "'";
-    },
-    "");
+// --stop T, --step H, --timeout S, --max-steps N: CLI11's own range check would print the
+// range's bounds as 309-digit numbers.
+CLI::Validator Positive(const std::string& what) {
+  return CLI::Validator(
+      [what](std::string& text) -> std::string {
+        const std::optional<double> value = ParseNumber(text);
+        if (value && *value > 0 && std::isfinite(*value)) return "";
+        return "expected a positive " + what + ", got '" + text + "'";
+      },
+      "");
+}
+const CLI::Validator kPositiveSeconds = Positive("number of seconds");
+const CLI::Validator kPositiveCount = Positive("number");
 
 struct Commands {
   RunOptions run;
@@ -72,6 +77,7 @@ struct Commands {
   std::string shard;
   MergeOptions merge;
   SlurmOptions slurm;
+  std::string shell;
 };
 
 // -o DIR, the folder a command writes its results into; `what` says where in it.
@@ -81,11 +87,26 @@ void AddOutputDir(CLI::App& command, std::string& dir, const std::string& what) 
       ->capture_default_str();
 }
 
+// The size limits of a run (core/run_limits.h), on every command that loads diagrams to run.
+void AddRunLimits(CLI::App& command, RunLimits& limits) {
+  command.add_option("--max-steps", limits.max_steps, "Refuse runs of more fixed steps")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(kPositiveCount);
+  command
+      .add_option("--max-log-rows", limits.max_log_rows,
+                  "Refuse runs that log more rows per signal")
+      ->type_name("N")
+      ->capture_default_str()
+      ->check(kPositiveCount);
+}
+
 CLI::App* AddRun(CLI::App& app, Commands& c) {
   CLI::App* run = app.add_subcommand(
       "run", "Simulate diagrams; write signals.csv, metrics.json and figures per diagram");
   CLI::Option* files =
-      run->add_option("files", c.run.files, "Diagram files (XML)")->type_name("FILE");
+      run->add_option("files", c.run.files, "Diagram files (XML; - reads the standard input)")
+          ->type_name("FILE");
   CLI::Option* study =
       run->add_option(
              "--study", c.run.study,
@@ -130,6 +151,7 @@ CLI::App* AddRun(CLI::App& app, Commands& c) {
   run->add_flag("--csv-units", c.run.csv_units,
                 "Write units into signals.csv's header: \"time [s]\", \"y [rad/s]\"");
   run->add_flag("-q,--quiet", c.run.quiet, "Print nothing but errors");
+  AddRunLimits(*run, c.run.load.limits);
   return run;
 }
 
@@ -172,6 +194,7 @@ CLI::App* AddSweep(CLI::App& app, Commands& c) {
       ->type_name("k/N")
       ->check(kShard);
   sweep->add_flag("-q,--quiet", c.sweep.quiet, "Print nothing but errors");
+  AddRunLimits(*sweep, c.sweep.limits);
   return sweep;
 }
 
@@ -203,9 +226,10 @@ CLI::App* AddMerge(CLI::App& app, Commands& c) {
 CLI::App* AddValidate(CLI::App& app, Commands& c) {
   CLI::App* validate = app.add_subcommand(
       "validate", "Load and compile diagrams without running them; print FILE: ok or the errors");
-  validate->add_option("files", c.validate.files, "Diagram files (XML)")
+  validate->add_option("files", c.validate.files, "Diagram files (XML; - reads the standard input)")
       ->required()
       ->type_name("FILE");
+  AddRunLimits(*validate, c.validate.limits);
   return validate;
 }
 
@@ -247,7 +271,9 @@ CLI::App* AddPlot(CLI::App& app, Commands& c) {
 CLI::App* AddDraw(CLI::App& app, Commands& c) {
   CLI::App* draw = app.add_subcommand(
       "draw", "Draw the block diagram (blocks, ports, wires, subsystems) as SVG or PNG");
-  draw->add_option("file", c.draw.file, "Diagram file (XML)")->required()->type_name("FILE");
+  draw->add_option("file", c.draw.file, "Diagram file (XML; - reads the standard input)")
+      ->required()
+      ->type_name("FILE");
   draw->add_option("-o,--output", c.draw.output, "Image to write: .svg or .png")
       ->type_name("IMAGE")
       ->required();
@@ -256,6 +282,13 @@ CLI::App* AddDraw(CLI::App& app, Commands& c) {
       ->type_name("N")
       ->check(CLI::NonNegativeNumber);
   return draw;
+}
+
+CLI::App* AddCompletion(CLI::App& app, Commands& c) {
+  CLI::App* completion = app.add_subcommand(
+      "completion", "Print a shell completion script: source <(blocksim completion bash)");
+  completion->add_option("shell", c.shell, "The shell")->required()->check(CLI::IsMember({"bash"}));
+  return completion;
 }
 
 CLI::App* AddReport(CLI::App& app, Commands& c) {
@@ -316,6 +349,10 @@ int RunBlocksim(const std::vector<std::string>& args, std::ostream& out, std::os
   CLI::App* sweep = AddSweep(app, c);
   AddSlurm(*sweep, c);
   CLI::App* merge = AddMerge(app, c);
+  CLI::App* completion = AddCompletion(app, c);
+  for (CLI::App* command : app.get_subcommands({})) {
+    command->set_version_flag("--version", std::string("blocksim ") + kBlocksimVersion);
+  }
 
   if (const auto unknown = UnknownCommand(app, args)) {
     err << *unknown << '\n';
@@ -355,6 +392,10 @@ int RunBlocksim(const std::vector<std::string>& args, std::ostream& out, std::os
       return SweepCommand(c.sweep, registry, out, err);
     }
     if (merge->parsed()) return MergeCommand(c.merge, out, err);
+    if (completion->parsed()) {
+      out << BashCompletion(app, SolverNames());
+      return kExitOk;
+    }
   } catch (const std::exception& error) {
     err << "blocksim: error: " << PrintableText(error.what()) << '\n';
   }

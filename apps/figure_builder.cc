@@ -4,6 +4,9 @@
 
 #include "core/base/errors.h"
 #include "core/base/join_names.h"
+#include "renderer/font.h"
+#include "renderer/layout.h"
+#include "renderer/render.h"
 
 namespace blocksim {
 namespace {
@@ -99,6 +102,18 @@ renderer::Figure BuildFigure(const FigureSpec& spec, const std::vector<double>& 
   for (const FigureAxesSpec& axes : spec.axes) figure.axes.push_back(BuildAxes(axes, x, column));
   figure.origin = spec.origin;
   return figure;
+}
+
+void CheckFigureLayouts(const std::vector<FigureSpec>& figures, double start, double stop) {
+  if (figures.empty()) return;
+  const renderer::Font font(renderer::DefaultFontPath());
+  for (const FigureSpec& spec : figures) {
+    renderer::LayoutFigure(BuildFigure(spec, {start, stop},
+                                       [](const std::string&) {
+                                         return std::vector<double>{0, 1};
+                                       }),
+                           font);
+  }
 }
 
 renderer::Figure BuildFigure(const FigureSpec& spec, const SignalLog& log) {

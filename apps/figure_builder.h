@@ -18,6 +18,12 @@ namespace blocksim {
 void CheckFigureSignals(const std::vector<FigureSpec>& figures,
                         const std::vector<std::string>& columns);
 
+// Lays each figure out with stand-in data (every line a segment over [start, stop]) and throws
+// FigureError for what the renderer would refuse whatever the data: above all a figure too small
+// for its titles, labels and grid, so that it is reported before a run rather than after it.
+// Tick labels come from the data, so a layout may still fail on a run's own extreme values.
+void CheckFigureLayouts(const std::vector<FigureSpec>& figures, double start, double stop);
+
 // `column(name)` returns the values of a column that CheckFigureSignals accepted. Throws Error
 // at the axes for a legend or inset corner the renderer cannot place.
 renderer::Figure BuildFigure(const FigureSpec& spec, const std::vector<double>& x,

@@ -64,6 +64,13 @@ Json BlockSeeds(const LoadedDiagram& loaded) {
   return seeds;
 }
 
+// The seeds of `seeds` that the diagram sets, each with the --set name that changes it.
+Json SetSeeds(const LoadedDiagram& loaded) {
+  Json seeds = Json::object();
+  for (const DiagramSetSeed& seed : loaded.set_seeds) seeds[seed.parameter] = seed.set_name;
+  return seeds;
+}
+
 Json Overrides(const LoadOptions& options) {
   Json overrides = Json::object();
   Json set = Json::object();
@@ -136,6 +143,7 @@ Json MetricsJson(const PreparedDiagram& prepared, const LoadOptions& options,
   metrics["status"] = StatusName(outcome.status);
   metrics["seed"] = loaded.seed;
   metrics["seeds"] = BlockSeeds(loaded);
+  metrics["seeds_set_by_diagram"] = SetSeeds(loaded);
   metrics["overrides"] = Overrides(options);
   metrics["run"] = RunFacts(simulator, outcome);
   metrics["indices"] = Indices(prepared.model(), simulator);

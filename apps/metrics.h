@@ -3,6 +3,8 @@
 //   diagram, file, content_hash ("fnv1a64:" and 16 hex digits of the file's bytes),
 //   blocksim_version, status ("ok", "error", "interrupted" or "timeout"),
 //   seed, seeds {"block.parameter": seed} of every seed parameter of a block,
+//   seeds_set_by_diagram {"block.parameter": the --set name that changes it} of the seeds the
+//         diagram sets (the others are derived from seed),
 //   overrides {set: {name: value}, solver, stop, step, seed} of the command line, as given,
 //   run      {solver, start, stop, step, [rtol, atol, max_step,] output_step, event_tolerance,
 //             end_time, steps, rejected_steps, events, derivative_evaluations, wall_seconds}

@@ -2,6 +2,7 @@
 // A diagram file loaded, compiled and checked, with a simulator ready to run it: what `validate`
 // stops at and `run` starts from. Overrides (LoadOptions) are applied by the loader.
 
+#include <set>
 #include <string>
 #include <vector>
 
@@ -39,5 +40,9 @@ class PreparedDiagram {
   Simulator simulator_;
   std::vector<LoggedColumn> columns_;
 };
+
+// Adds the diagram's name to `names`, the names of the diagrams one command runs: throws Error
+// naming its file when another one has it, as both would write into one folder.
+void CheckUniqueName(const LoadedDiagram& loaded, std::set<std::string>& names);
 
 }  // namespace blocksim

@@ -17,6 +17,7 @@
 #include "apps/prepared_diagram.h"
 #include "apps/progress_bar.h"
 #include "apps/run_watch.h"
+#include "apps/seed_warning.h"
 #include "apps/stale_outputs.h"
 #include "apps/study_run_overrides.h"
 #include "core/base/errors.h"
@@ -113,9 +114,15 @@ RunStatus RunFile(const std::string& file, const RunOptions& options, const Bloc
   try {
     PreparedDiagram prepared(file, registry, options.load);
     const std::string& name = prepared.loaded().name;
-    if (!names.insert(name).second) {
-      throw Error({file}, "another diagram of this run is also named '" + name +
-                              "'; their outputs would overwrite each other");
+    if (!options.no_figures) {
+      const SimulatorConfig& config = prepared.loaded().config;
+      CheckFigureLayouts(prepared.loaded().figures, config.start, config.stop);
+    }
+    CheckUniqueName(prepared.loaded(), names);
+    if (options.load.seed && !options.study_seed) {
+      const std::string warning =
+          SetSeedsWarning(name, *options.load.seed, prepared.loaded().set_seeds);
+      if (!warning.empty()) err << warning << '\n';
     }
     const fs::path dir = fs::path(options.output_dir) / name;
     CreateOutputDirectory(dir);
@@ -144,6 +151,7 @@ RunOptions StudyRunOptions(const RunOptions& options) {
   run.study.clear();
   run.files = {study.diagram};
   run.load = StudyRunLoadOptions(StudyRun(study, options.study_index), options.load);
+  run.study_seed = !options.load.seed;
   return run;
 }
 

@@ -23,10 +23,11 @@ struct RunOptions {
   std::string study;
   int study_index = 0;
   std::string output_dir = "out";
-  LoadOptions load;                       // --set, --seed, --solver, --stop, --step
-  bool no_figures = false;                // --no-figures: draw none (earlier ones are stale)
-  bool quiet = false;                     // print nothing but errors
-  bool progress = false;                  // draw a progress bar on `err` (unless quiet)
+  LoadOptions load;         // --set, --seed, --solver, --stop, --step, --max-steps, --max-log-rows
+  bool study_seed = false;  // load.seed is the study run's, not --seed
+  bool no_figures = false;  // --no-figures: draw none (earlier ones are stale)
+  bool quiet = false;       // print nothing but errors
+  bool progress = false;    // draw a progress bar on `err` (unless quiet)
   std::optional<double> timeout_seconds;  // --timeout: the wall time each diagram may take
   bool csv_units = false;                 // --csv-units: "y [rad/s]" in signals.csv's header
 };

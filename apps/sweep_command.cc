@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "apps/error_report.h"
+#include "apps/folder_lock.h"
 #include "apps/interrupt_signals.h"
 #include "apps/kept_signals.h"
 #include "apps/output_directory.h"
@@ -97,7 +98,9 @@ int Sweep(const SweepOptions& options, const BlockRegistry& registry, std::ostre
   results.range = options.shard ? Shard(run_count, options.shard->shard, options.shard->shards)
                                 : RunRange{0, run_count};
   const DiagramSource source = DiagramSource::Read(results.study.diagram);
-  const StudyRunner runner(source, registry, {});
+  LoadOptions base;
+  base.limits = options.limits;
+  const StudyRunner runner(source, registry, base);
   CheckVariedParameters(spec, source, registry);
   CheckKeptSignals(results.study.keep, LoggedColumns(runner), spec.keep);
   results.diagram = runner.loaded().name;
@@ -106,6 +109,7 @@ int Sweep(const SweepOptions& options, const BlockRegistry& registry, std::ostre
                                                       options.shard->shard, options.shard->shards)
                                      : StudyOutputDir(options.output_dir, results.study);
   CreateOutputDirectory(dir);  // a folder that cannot be written fails before the runs
+  const FolderLock lock(dir);
   const int threads = Threads(options, results.range);
   const int signal = RunWithProgress(runner, options, threads, results, err);
 

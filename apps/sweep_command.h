@@ -4,13 +4,15 @@
 // signals/run-<k>.csv (sweep_outputs.h). With a shard, only the shard's runs, into
 // DIR/<study name>/shard-<k>-of-<N>/ with a shard.json and no summary, for `blocksim merge`.
 // A failed run is recorded in runs.csv and does not stop the others. SIGINT or SIGTERM stops
-// the sweep after the runs in flight, which are written with "interrupted" marked.
+// the sweep after the runs in flight, which are written with "interrupted" marked. One folder is
+// written by one sweep at a time (FolderLock): a second sweep into it fails at once.
 
 #include <optional>
 #include <ostream>
 #include <string>
 
 #include "core/block_registry.h"
+#include "core/run_limits.h"
 
 namespace blocksim {
 
@@ -26,6 +28,7 @@ struct SweepOptions {
   std::optional<ShardChoice> shard;
   bool quiet = false;     // print nothing but errors
   bool progress = false;  // draw a progress bar on `err` (unless quiet)
+  RunLimits limits;       // --max-steps, --max-log-rows, for every run
 };
 
 // Returns 0 when every run finished, 1 when one failed or the study could not be run, and

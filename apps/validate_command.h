@@ -7,11 +7,13 @@
 #include <vector>
 
 #include "core/block_registry.h"
+#include "core/run_limits.h"
 
 namespace blocksim {
 
 struct ValidateOptions {
   std::vector<std::string> files;
+  RunLimits limits;  // those `run` will apply
 };
 
 // Prints "FILE: ok" per valid diagram to `out` and the errors to `err`; returns 1 if any failed.

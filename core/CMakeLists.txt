@@ -13,6 +13,7 @@ blocksim_library(NAME core
     model_compiler.cc
     parameter_rule.cc
     parameters.cc
+    run_limits.cc
     run_state.cc
     signal_log.cc
     simulator.cc

@@ -14,6 +14,11 @@ DiagramBuilder::DiagramBuilder(const DiagramSource& source, const BlockRegistry&
 
 Diagram DiagramBuilder::Build(const Scope& scope) {
   chain_ = {&source_.diagram()};
+  std::map<std::string, std::string> diagram_names;
+  for (const ParameterDefinition& parameter : source_.diagram().parameters) {
+    diagram_names[parameter.name] = parameter.name;
+  }
+  set_names_ = {std::move(diagram_names)};
   Diagram diagram = BuildFile(source_.diagram(), scope, "");
   CheckEveryOverrideApplied(source_.diagram());
   return diagram;
@@ -34,6 +39,22 @@ BlockSpec DiagramBuilder::Overridden(const BlockSpec& block, const std::string& 
     }
   }
   return result;
+}
+
+std::string DiagramBuilder::SetName(const std::string& full_name, const std::string& argument,
+                                    const std::string& text) const {
+  const std::map<std::string, std::string>& names = set_names_.back();
+  const auto found = names.find(text);
+  return found != names.end() ? found->second : full_name + "." + argument;
+}
+
+void DiagramBuilder::RecordSetSeeds(const BlockSpec& block, const std::string& full_name) {
+  const BlockType& type = registry_.Type(block.type);
+  for (const Argument& argument : block.arguments) {
+    if (type.Parameter(argument.name).kind != ParameterKind::kSeed) continue;
+    set_seeds_.push_back(
+        {full_name + "." + argument.name, SetName(full_name, argument.name, argument.text)});
+  }
 }
 
 void DiagramBuilder::CheckEveryOverrideApplied(const DiagramSpec& diagram) const {
@@ -60,6 +81,7 @@ Diagram DiagramBuilder::BuildFile(const DiagramSpec& spec, const Scope& scope,
       AddModelBlock(diagram, source_.Model(written), block, scope, full_name);
     } else {
       BuiltBlock built = BuildBlock(block, full_name, scope, registry_, run_seed_);
+      RecordSetSeeds(block, full_name);
       diagram.Add(block.name, std::move(built.block), std::move(built.recipe), block.origin);
       instances_.push_back(std::move(built.instance));
     }
@@ -86,9 +108,19 @@ void DiagramBuilder::AddModelBlock(Diagram& diagram, const DiagramSpec& model,
                                   std::to_string(kMaxModelNesting) + " levels deep");
   }
   const Scope model_scope = EvaluateModelParameters(model, block, full_name, scope);
+  std::map<std::string, std::string> model_names;
+  for (const ParameterDefinition& parameter : model.parameters) {
+    const auto given = std::find_if(block.arguments.begin(), block.arguments.end(),
+                                    [&](const Argument& a) { return a.name == parameter.name; });
+    model_names[parameter.name] = given != block.arguments.end()
+                                      ? SetName(full_name, parameter.name, given->text)
+                                      : full_name + "." + parameter.name;
+  }
+  set_names_.push_back(std::move(model_names));
   chain_.push_back(&model);
   Diagram subsystem = BuildFile(model, model_scope, full_name + "/");
   chain_.pop_back();
+  set_names_.pop_back();
   diagram.AddSubsystem(block.name, std::move(subsystem), block.origin);
 }
 

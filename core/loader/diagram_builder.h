@@ -9,6 +9,7 @@
 // evaluated, so they are expressions in the scope of the file that names the instance.
 
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,7 @@ class DiagramBuilder {
   Diagram Build(const Scope& scope);
 
   std::vector<BlockInstance>& instances() { return instances_; }
+  std::vector<DiagramSetSeed>& set_seeds() { return set_seeds_; }
 
  private:
   // `prefix` is the full name of the model instance being built plus '/', or empty.
@@ -52,6 +54,11 @@ class DiagramBuilder {
   // `block` with the overrides addressed to `full_name` in place of its attributes.
   BlockSpec Overridden(const BlockSpec& block, const std::string& full_name);
   void CheckEveryOverrideApplied(const DiagramSpec& diagram) const;
+  // The --set name that reaches argument `argument` of `block` (full name `full_name`), whose
+  // value is `text`: that of the parameter `text` names in the file being built, if it names one.
+  std::string SetName(const std::string& full_name, const std::string& argument,
+                      const std::string& text) const;
+  void RecordSetSeeds(const BlockSpec& block, const std::string& full_name);
 
   const DiagramSource& source_;
   const BlockRegistry& registry_;
@@ -59,6 +66,9 @@ class DiagramBuilder {
   std::vector<InstanceOverride> overrides_;
   std::vector<const DiagramSpec*> chain_;  // the files being built, outermost first
   std::vector<BlockInstance> instances_;
+  std::vector<DiagramSetSeed> set_seeds_;
+  // Per file being built: each of its parameters' --set names (SetName).
+  std::vector<std::map<std::string, std::string>> set_names_;
 };
 
 }  // namespace blocksim

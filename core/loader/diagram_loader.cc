@@ -46,10 +46,13 @@ LoadedFile LoadDiagram(const DiagramSource& source, const BlockRegistry& registr
     if (spec.simulation->seed) loaded.seed = *spec.simulation->seed;
   }
   ApplySimulationOverrides(options.simulation, loaded.config);
+  CheckRunLimits(loaded.config, options.limits,
+                 spec.simulation ? spec.simulation->origin : spec.origin);
   if (options.seed) loaded.seed = *options.seed;
   DiagramBuilder builder(source, registry, loaded.seed, std::move(instance_overrides));
   Diagram diagram = builder.Build(scope);
   loaded.blocks = std::move(builder.instances());
+  loaded.set_seeds = std::move(builder.set_seeds());
   for (const LogSpec& log : spec.logs) {
     loaded.logs.push_back(log.request);
     loaded.log_origins.push_back(log.origin);

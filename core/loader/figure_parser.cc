@@ -63,8 +63,9 @@ int Integer(const XmlElement& element, std::string_view attribute, int fallback,
   return value ? PlainInteger(element, attribute, *value, minimum) : fallback;
 }
 
-// The renderer's upper limits (renderer/figure.cc), checked here too so that a figure it would
+// The renderer's limits (renderer/figure.cc), checked here too so that a figure it would
 // refuse is reported before the run rather than after it.
+constexpr int kMinSize = 16;
 constexpr int kMaxSize = 16384;
 constexpr int kMaxGrid = 64;
 constexpr double kMaxLineWidth = 100;
@@ -168,8 +169,8 @@ FigureSpec ParseFigure(const XmlElement& element) {
     throw Error(element.origin, DescribeAttribute(element, "file") +
                                     " must name a .png file, got '" + figure.file + "'");
   }
-  figure.width = IntegerUpTo(element, "width", figure.width, 1, kMaxSize);
-  figure.height = IntegerUpTo(element, "height", figure.height, 1, kMaxSize);
+  figure.width = IntegerUpTo(element, "width", figure.width, kMinSize, kMaxSize);
+  figure.height = IntegerUpTo(element, "height", figure.height, kMinSize, kMaxSize);
   figure.rows = IntegerUpTo(element, "rows", figure.rows, 1, kMaxGrid);
   figure.cols = IntegerUpTo(element, "cols", figure.cols, 1, kMaxGrid);
   figure.title = Text(element, "title");

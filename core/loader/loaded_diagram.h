@@ -14,6 +14,7 @@
 #include "core/diagram.h"
 #include "core/loader/figure_spec.h"
 #include "core/parameters.h"
+#include "core/run_limits.h"
 #include "core/simulator_config.h"
 
 namespace blocksim {
@@ -36,6 +37,14 @@ struct BlockInstance {
   Origin origin;
 };
 
+// A seed parameter that the diagram sets (so the run seed does not derive it), and the --set name
+// that changes it: a diagram parameter when the value passes unchanged from one down to the
+// block, as Fig. 5's noise_seed reaches both drives' noise blocks, else the parameter itself.
+struct DiagramSetSeed {
+  std::string parameter;  // "leso_drive/noise.seed"
+  std::string set_name;   // "noise_seed", or "leso_drive/noise.seed"
+};
+
 // Everything a diagram file says besides its blocks and wiring; it stays with the run while the
 // Diagram itself is compiled (LoadedFile below).
 struct LoadedDiagram {
@@ -51,6 +60,7 @@ struct LoadedDiagram {
   // diagram leaves unset gets a seed mixed from this and the block's full name, so two noise
   // sources in one diagram draw independent sequences and a run is repeatable.
   std::uint64_t seed = 1;
+  std::vector<DiagramSetSeed> set_seeds;  // in the order of `blocks`
 };
 
 // What LoadDiagram returns: the built diagram, which compilation consumes, and the rest.
@@ -78,6 +88,7 @@ struct LoadOptions {
   std::vector<std::pair<std::string, std::string>> overrides;
   std::optional<std::uint64_t> seed;  // --seed
   SimulationOverrides simulation;
+  RunLimits limits;  // --max-steps, --max-log-rows
 };
 
 }  // namespace blocksim

@@ -184,7 +184,11 @@ DiagramSpec ParseSpec(const XmlSource& source) {
   }
   CheckAttributes(root, {"name"});
   const std::string* name = root.Find("name");
-  spec.name = name ? *name : std::filesystem::path(source.path()).stem().string();
+  // Without a name a diagram is named after its file; read from the standard input, "stdin".
+  const bool from_stdin = source.path() == XmlSource::kStandardInputName;
+  spec.name = name         ? *name
+              : from_stdin ? std::string("stdin")
+                           : std::filesystem::path(source.path()).stem().string();
   // A diagram's name is the folder its run writes into.
   if (spec.kind == FileKind::kDiagram) {
     ThrowIfProblem(root, "name", spec.name, FileNameProblem(spec.name));

@@ -2,13 +2,38 @@
 
 #include <algorithm>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 #include "core/base/input_file.h"
 
 namespace blocksim {
 
+namespace {
+
+// A diagram is kilobytes; a pipe from /dev/zero would never end.
+constexpr std::size_t kMaxStandardInputBytes = std::size_t{64} << 20;
+
+XmlSource ReadStandardInput() {
+  std::string text;
+  char buffer[1 << 16];
+  while (std::cin.read(buffer, sizeof buffer) || std::cin.gcount() > 0) {
+    text.append(buffer, static_cast<std::size_t>(std::cin.gcount()));
+    if (text.size() > kMaxStandardInputBytes) {
+      throw Error({XmlSource::kStandardInputName},
+                  "the standard input holds more than " +
+                      std::to_string(kMaxStandardInputBytes >> 20) + " MiB; not a diagram");
+    }
+  }
+  if (std::cin.bad())
+    throw Error({XmlSource::kStandardInputName}, "cannot read the standard input");
+  return XmlSource(XmlSource::kStandardInputName, std::move(text));
+}
+
+}  // namespace
+
 XmlSource XmlSource::Read(const std::string& path) {
+  if (path == kStandardInput) return ReadStandardInput();
   RequireRegularFile(path);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error({path}, "cannot open '" + path + "'");

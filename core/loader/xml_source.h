@@ -12,7 +12,13 @@ namespace blocksim {
 
 class XmlSource {
  public:
-  // Reads `path`; throws Error (origin: the path) when it cannot be read.
+  // The path that reads the standard input, and the name its origins then carry. Its relative
+  // includes resolve against the working directory, as that name has no folder.
+  static constexpr char kStandardInput[] = "-";
+  static constexpr char kStandardInputName[] = "<stdin>";
+
+  // Reads `path` (kStandardInput: the standard input, up to 64 MiB); throws Error (origin: the
+  // path) when it cannot be read.
   static XmlSource Read(const std::string& path);
   XmlSource(std::string path, std::string text);
 

@@ -5,6 +5,7 @@ blocksim_test(NAME cli_tests
     binary_test.cc
     block_docs_test.cc
     cli_test.cc
+    conventions_test.cc
     csv_reader_test.cc
     diagram_graph_test.cc
     draw_test.cc
@@ -12,9 +13,11 @@ blocksim_test(NAME cli_tests
     merge_test.cc
     metrics_test.cc
     output_safety_test.cc
+    paper_legend_test.cc
     plot_test.cc
     progress_bar_test.cc
     run_interrupt_test.cc
+    run_limits_test.cc
     run_test.cc
     runs_csv_test.cc
     slurm_script_test.cc
@@ -23,6 +26,7 @@ blocksim_test(NAME cli_tests
     sweep_progress_test.cc
     sweep_summary_test.cc
     sweep_test.cc
+    validate_test.cc
   DEPS blocksim_test_support blocksim_app PNG::PNG Threads::Threads)
 target_compile_definitions(cli_tests PRIVATE BLOCKSIM_EXE="$<TARGET_FILE:blocksim>")
 add_dependencies(cli_tests blocksim)

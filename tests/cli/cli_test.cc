@@ -77,7 +77,7 @@ TEST_F(CliErrorsTest, AnUnknownCommandIsNamedWithTheCommandsThereAre) {
   EXPECT_EQ(result.code, kExitUsage);
   EXPECT_EQ(result.err,
             "blocksim: error: unknown command 'simulate' (commands: run, validate, blocks, plot, "
-            "draw, report, sweep, merge; blocksim --help describes them)\n");
+            "draw, report, sweep, merge, completion; blocksim --help describes them)\n");
 }
 
 TEST_F(CliErrorsTest, ADirectoryGivenAsAFileSaysSo) {

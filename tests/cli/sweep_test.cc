@@ -1,6 +1,7 @@
 // What `blocksim sweep` and `blocksim run --study --index` leave on disk: the same bytes on one
 // thread as on two, a failed run recorded beside the runs that finished, a run alone equal to
-// its row, and the paper's Figure 4 swept once as a smoke test.
+// its row, one sweep at a time into a folder, and the paper's Figure 4 swept once as a smoke
+// test.
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/csv_text.h"
+#include "apps/folder_lock.h"
 #include "core/base/numbers.h"
 #include "core/loader/study_parser.h"
 #include "core/study/study_runs.h"
@@ -168,6 +170,19 @@ TEST_F(SweepTest, ASetGivenWithARunStillWins) {
                test_support::ReadFile(Out("b/noisy_lag/signals.csv")));
   EXPECT_TRUE(test_support::ReadFile(Out("b/noisy_lag/signals.csv")) ==
               test_support::ReadFile(Out("c/noisy_lag/signals.csv")));
+}
+
+TEST_F(SweepTest, AFolderLockedByAnotherSweepIsRefused) {
+  const std::string folder = Out("o") + "/lag_sweep";
+  std::filesystem::create_directories(folder);
+  const FolderLock other(folder);
+  const CliResult result = Cli({"sweep", DataFile("lag_sweep.xml"), "-o", Out("o"), "-q"});
+  EXPECT_EQ(result.code, kExitFailure);
+  EXPECT_NE(result.err.find(folder + ": error: another blocksim run is writing into this folder"),
+            std::string::npos)
+      << result.err;
+  EXPECT_EQ(FilesUnder(Out("o")),
+            (std::vector<std::string>{std::string("lag_sweep/") + FolderLock::kFileName}));
 }
 
 TEST_F(SweepTest, UsageErrors) {
