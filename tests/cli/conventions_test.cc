@@ -97,6 +97,10 @@ TEST_F(ConventionsTest, BashCompletesCommandsOptionsAndSolvers) {
   EXPECT_EQ(Complete("blocksim sweep --sh"), "--shard\n");
   dir_.Write("fig.xml", "");
   EXPECT_EQ(Complete("blocksim validate fi"), "fig.xml\n");
+  // Only bash has a script.
+  const CliResult zsh = Cli({"completion", "zsh"});
+  EXPECT_EQ(zsh.code, kExitUsage);
+  EXPECT_NE(zsh.err.find("zsh not in {bash}"), std::string::npos) << zsh.err;
 }
 
 // Two drives of one model seeded through its parameter noise_seed, given once at the top as in

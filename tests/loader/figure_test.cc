@@ -58,7 +58,7 @@ class FigureErrorTest : public testing::Test {
 
 TEST_F(FigureErrorTest, PlainNumbersOnly) {
   EXPECT_TRUE(FailsAtLine("<figure file=\"f.png\" width=\"2*400\"><axes/></figure>", "5:1",
-                          {"attribute 'width' of <figure> must be a whole number of at least 1, "
+                          {"attribute 'width' of <figure> must be a whole number of at least 16, "
                            "got '2*400'"}));
   EXPECT_TRUE(FailsAtLine("<figure file=\"f.png\">\n  <axes ylim=\"1\"/></figure>", "6:3",
                           {"attribute 'ylim' of <axes> must be two numbers 'low high'"}));
