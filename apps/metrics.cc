@@ -1,14 +1,13 @@
 #include "apps/metrics.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <variant>
 
 #include "apps/version.h"
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
-#include "core/base/hash64.h"
-#include "core/loader/xml_source.h"
 
 namespace blocksim {
 namespace {
@@ -39,16 +38,11 @@ Json RunFacts(const Simulator& simulator, const RunOutcome& outcome) {
   return run;
 }
 
-// The file a result came from, by content: two runs with equal hashes ran the same text.
-Json ContentHash(const std::string& path) {
-  try {
-    char hex[17];
-    std::snprintf(hex, sizeof hex, "%016llx",
-                  static_cast<unsigned long long>(Fnv1a64(XmlSource::Read(path).text())));
-    return std::string("fnv1a64:") + hex;
-  } catch (const Error&) {
-    return Json();  // removed or replaced since it was loaded
-  }
+// The text a result came from, as it was loaded: two runs with equal hashes ran the same text.
+std::string ContentHash(std::uint64_t hash) {
+  char hex[17];
+  std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+  return std::string("fnv1a64:") + hex;
 }
 
 // Every seed a block was built with, given or derived from the run's seed.
@@ -138,7 +132,7 @@ Json MetricsJson(const PreparedDiagram& prepared, const LoadOptions& options,
   Json metrics;
   metrics["diagram"] = loaded.name;
   metrics["file"] = loaded.path;
-  metrics["content_hash"] = ContentHash(loaded.path);
+  metrics["content_hash"] = ContentHash(loaded.content_hash);
   metrics["blocksim_version"] = kBlocksimVersion;
   metrics["status"] = StatusName(outcome.status);
   metrics["seed"] = loaded.seed;

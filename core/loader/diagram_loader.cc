@@ -36,6 +36,7 @@ LoadedFile LoadDiagram(const DiagramSource& source, const BlockRegistry& registr
   LoadedDiagram loaded;
   loaded.name = spec.name;
   loaded.path = spec.path;
+  loaded.content_hash = spec.content_hash;
   loaded.figures = spec.figures;
   std::vector<std::pair<std::string, std::string>> parameter_overrides;
   std::vector<InstanceOverride> instance_overrides;

@@ -63,6 +63,7 @@ enum class FileKind { kDiagram, kModel };
 struct DiagramSpec {
   FileKind kind = FileKind::kDiagram;
   std::string path;
+  std::uint64_t content_hash = 0;  // Fnv1a64 of the file's bytes as read
   std::string name;
   Origin origin;  // the root element
   std::vector<ParameterDefinition> parameters;

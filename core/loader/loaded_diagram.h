@@ -50,6 +50,7 @@ struct DiagramSetSeed {
 struct LoadedDiagram {
   std::string name;
   std::string path;
+  std::uint64_t content_hash = 0;  // of the diagram file's bytes as loaded (DiagramSpec)
   SimulatorConfig config;
   std::vector<LogRequest> logs;
   std::vector<Origin> log_origins;  // log_origins[i] is where logs[i] was written

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/base/hash64.h"
 #include "core/base/join_names.h"
 #include "core/loader/element_rules.h"
 #include "core/loader/expression.h"
@@ -169,6 +170,7 @@ DiagramSpec ParseSpec(const XmlSource& source) {
   const XmlElement root = ParseXml(source);
   DiagramSpec spec;
   spec.path = source.path();
+  spec.content_hash = Fnv1a64(source.text());
   spec.origin = root.origin;
   if (root.name == "diagram") {
     spec.kind = FileKind::kDiagram;

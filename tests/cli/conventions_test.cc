@@ -5,10 +5,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include "apps/version.h"
+#include "core/base/hash64.h"
 #include "tests/cli/cli_fixture.h"
 
 namespace blocksim {
@@ -69,6 +71,14 @@ TEST_F(ConventionsTest, ADashReadsTheDiagramFromStandardInput) {
   EXPECT_EQ(run.code, 0) << run.err;
   EXPECT_EQ(FilesUnder(Path("out")),
             (std::vector<std::string>{"piped/metrics.json", "piped/signals.csv"}));
+  // metrics.json hashes the text that was run.
+  char hash[32];
+  std::snprintf(
+      hash, sizeof hash, "fnv1a64:%016llx",
+      static_cast<unsigned long long>(Fnv1a64(test_support::ReadFile(Path("sub/piped.xml")))));
+  EXPECT_EQ(
+      nlohmann::json::parse(test_support::ReadFile(Path("out/piped/metrics.json")))["content_hash"],
+      hash);
   // From its own file, the diagram looks for sub/lag.xml.
   EXPECT_EQ(Shell("blocksim validate sub/piped.xml").code, 1);
 }
@@ -129,32 +139,47 @@ TEST_F(ConventionsTest, SeedSaysWhichSeedsTheDiagramSets) {
 </model>
 )");
   const std::string diagram = dir_.Write("drives.xml", TwoDrives());
+  // metrics.json of a run of the diagram with `extra` options.
+  const auto metrics_of = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"run", diagram, "-o", Path("out"), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    EXPECT_EQ(Cli(args).code, kExitOk);
+    return nlohmann::json::parse(test_support::ReadFile(Path("out/drives/metrics.json")));
+  };
   const CliResult run = Cli({"run", diagram, "-o", Path("out"), "-q", "--seed", "2"});
   EXPECT_EQ(run.code, kExitOk);
   EXPECT_EQ(run.err,
             "blocksim: warning: drives: --seed 2 does not change the seeds the diagram sets: "
             "a/noise.seed, b/noise.seed, c/noise.seed (change them with --set noise_seed=N, "
             "--set c.seed=N)\n");
-  const nlohmann::json metrics =
-      nlohmann::json::parse(test_support::ReadFile(Path("out/drives/metrics.json")));
-  EXPECT_EQ(metrics["seeds_set_by_diagram"],
+  const nlohmann::json at_2 = metrics_of({"--seed", "2"});
+  EXPECT_EQ(at_2["seeds_set_by_diagram"],
             nlohmann::json::parse(R"({"a/noise.seed": "noise_seed", "b/noise.seed": "noise_seed",
                                       "c/noise.seed": "c.seed"})"));
   // The seed left unset follows the run seed; the others do not.
-  const std::uint64_t free_at_2 = metrics["seeds"]["free.seed"];
-  ASSERT_EQ(Cli({"run", diagram, "-o", Path("out"), "-q", "--seed", "5"}).code, kExitOk);
-  const nlohmann::json reseeded =
-      nlohmann::json::parse(test_support::ReadFile(Path("out/drives/metrics.json")));
-  EXPECT_NE(reseeded["seeds"]["free.seed"], free_at_2);
-  EXPECT_EQ(reseeded["seeds"]["a/noise.seed"], 1);
+  const nlohmann::json at_5 = metrics_of({"--seed", "5"});
+  EXPECT_NE(at_5["seeds"]["free.seed"], at_2["seeds"]["free.seed"]);
+  EXPECT_EQ(at_5["seeds"]["a/noise.seed"], 1);
   // The --set the warning names changes both drives' noise, alike.
-  ASSERT_EQ(Cli({"run", diagram, "-o", Path("out"), "-q", "--set", "noise_seed=8"}).code, kExitOk);
-  const nlohmann::json set =
-      nlohmann::json::parse(test_support::ReadFile(Path("out/drives/metrics.json")));
+  const nlohmann::json set = metrics_of({"--set", "noise_seed=8"});
   EXPECT_EQ(set["seeds"]["a/noise.seed"], 8);
   EXPECT_EQ(set["seeds"]["b/noise.seed"], 8);
   // Without --seed there is nothing to warn of.
   EXPECT_EQ(Cli({"run", diagram, "-o", Path("out"), "-q"}).err, "");
+}
+
+TEST_F(ConventionsTest, AStudyRunsOwnSeedIsNoSeedFlag) {
+  // lag_sweep's diagram seeds its noise through noise_seed, which the study sets per run; the
+  // run seed it also gives is not a --seed to warn of.
+  const CliResult run =
+      Cli({"run", "--study", DataFile("lag_sweep.xml"), "--index", "0", "-o", Path("out"), "-q"});
+  EXPECT_EQ(run.code, kExitOk);
+  EXPECT_EQ(run.err, "");
+  const CliResult seeded = Cli({"run", "--study", DataFile("lag_sweep.xml"), "--index", "0", "-o",
+                                Path("out"), "-q", "--seed", "3"});
+  EXPECT_NE(seeded.err.find("--seed 3 does not change the seeds the diagram sets: noise.seed"),
+            std::string::npos)
+      << seeded.err;
 }
 
 TEST_F(ConventionsTest, SeedOnFigureFiveNamesItsNoiseSeed) {
