@@ -241,13 +241,8 @@ FigureLayout LayoutFigure(const Figure& figure, const TextMeasurer& measurer) {
     axes_layout.main = std::move(panels[a]);
     AddSeriesPaths(axes.series, styles, &axes_layout.main);
     axes_layout.insets = LayoutInsets(axes, styles, axes_layout.main, theme, measurer);
-    // Nor may the legend hide the zoomed rectangle, which frames what the inset magnifies.
-    std::vector<Rect> obstacles;
-    for (const InsetLayout& inset : axes_layout.insets) {
-      obstacles.push_back(inset.backdrop);
-      obstacles.push_back(inset.source);
-    }
-    axes_layout.legend = LayoutLegend(axes, styles, axes_layout.main, obstacles, theme, measurer);
+    axes_layout.legend =
+        LayoutLegend(axes, styles, axes_layout.main, axes_layout.insets, theme, measurer);
     layout.axes.push_back(std::move(axes_layout));
   }
   return layout;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "renderer/geometry.h"
 #include "renderer/panel_layout.h"
 
 namespace blocksim::renderer {
@@ -49,10 +50,16 @@ std::optional<Placement> FixedPlacement(LegendLocation location) {
 
 constexpr double kObstacleCost = 1e9;
 
-double Cost(const Rect& box, const PanelLayout& main, const std::vector<Rect>& obstacles) {
+// An inset, the rectangle it zooms and the lines joining them are obstacles: a legend over them
+// would hide what the inset shows, or where it comes from.
+double Cost(const Rect& box, const PanelLayout& main, const std::vector<InsetLayout>& insets) {
   double cost = DataCovered(box, main);
-  for (const Rect& obstacle : obstacles) {
-    if (OverlapArea(box, obstacle) > 0) cost += kObstacleCost;
+  for (const InsetLayout& inset : insets) {
+    if (OverlapArea(box, inset.backdrop) > 0) cost += kObstacleCost;
+    if (OverlapArea(box, inset.source) > 0) cost += kObstacleCost;
+    for (const auto& [from, to] : inset.connectors) {
+      if (SegmentIntersectsRect(from, to, box)) cost += kObstacleCost;
+    }
   }
   return cost;
 }
@@ -61,7 +68,7 @@ double Cost(const Rect& box, const PanelLayout& main, const std::vector<Rect>& o
 
 std::optional<LegendLayout> LayoutLegend(const Axes& axes, const std::vector<LineStyle>& styles,
                                          const PanelLayout& main,
-                                         const std::vector<Rect>& obstacles, const Theme& theme,
+                                         const std::vector<InsetLayout>& insets, const Theme& theme,
                                          const TextMeasurer& measurer) {
   std::vector<std::size_t> entries;
   for (std::size_t s = 0; s < axes.series.size(); ++s) {
@@ -90,7 +97,7 @@ std::optional<LegendLayout> LayoutLegend(const Axes& axes, const std::vector<Lin
     double best = std::numeric_limits<double>::infinity();
     const auto consider = [&](Placement candidate) {
       const Rect box = Place(area, width, height, candidate);
-      const double cost = Cost(box, main, obstacles);
+      const double cost = Cost(box, main, insets);
       if (cost < best) {
         best = cost;
         legend.box = box;

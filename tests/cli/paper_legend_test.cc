@@ -8,6 +8,7 @@
 #include "apps/prepared_diagram.h"
 #include "blocks/standard_blocks.h"
 #include "renderer/font.h"
+#include "renderer/geometry.h"
 #include "renderer/layout.h"
 #include "renderer/panel_layout.h"
 #include "renderer/render.h"
@@ -41,6 +42,9 @@ TEST(PaperLegend, FigureSixBLeavesTheStartOfBothCurvesInSight) {
   ASSERT_EQ(b.insets.size(), 1u);
   EXPECT_EQ(renderer::OverlapArea(box, b.insets[0].backdrop), 0);
   EXPECT_EQ(renderer::OverlapArea(box, b.insets[0].source), 0);
+  for (const auto& [from, to] : b.insets[0].connectors) {
+    EXPECT_FALSE(renderer::SegmentIntersectsRect(from, to, box));
+  }
 }
 
 }  // namespace

@@ -189,6 +189,11 @@ TEST_F(LayoutTest, LegendStaysOffTheInset) {
   ASSERT_EQ(axes.insets.size(), 1u);
   ASSERT_TRUE(axes.legend);
   EXPECT_EQ(OverlapArea(axes.legend->box, axes.insets[0].backdrop), 0);
+  // Nor the rectangle it zooms, nor the lines between the two.
+  EXPECT_EQ(OverlapArea(axes.legend->box, axes.insets[0].source), 0);
+  for (const auto& [from, to] : axes.insets[0].connectors) {
+    EXPECT_FALSE(SegmentIntersectsRect(from, to, axes.legend->box));
+  }
   // Nor does the inset cover what it zooms.
   EXPECT_EQ(OverlapArea(axes.insets[0].backdrop, axes.insets[0].source), 0);
 }
