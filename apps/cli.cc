@@ -138,7 +138,8 @@ CLI::App* AddRun(CLI::App& app, Commands& c) {
   run->add_option("--step", c.step, "Replace the diagram's (first) step size [s]")
       ->type_name("H")
       ->check(kPositiveSeconds);
-  run->add_option("--seed", c.seed, "Replace the diagram's random seed")
+  run->add_option("--seed", c.seed,
+                  "Replace the run seed, which seeds the random blocks the diagram leaves unseeded")
       ->type_name("N")
       ->check(kSeed);
   run->add_flag("--no-figures", c.run.no_figures,
