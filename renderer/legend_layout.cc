@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <limits>
 
+#include "renderer/geometry.h"
 #include "renderer/panel_layout.h"
 
 namespace blocksim::renderer {
@@ -18,6 +19,10 @@ constexpr Placement kUpperRight{1, 0}, kUpperLeft{0, 0}, kLowerLeft{0, 1}, kLowe
 // matplotlib's "best" candidates in its order: the corners, then the edge middles, then centre.
 constexpr Placement kCandidates[] = {kUpperRight, kUpperLeft, kLowerLeft, kLowerRight, {1, 0.5},
                                      {0, 0.5},    {0.5, 1},   {0.5, 0},   {0.5, 0.5}};
+// When each of those hides data, the places between them, in tenths of the slack: in Fig. 6(b)
+// the corners hold the curves' start and the reference, the middles touch the inset, and the
+// free area lies between.
+constexpr int kFinerSteps = 10;
 
 Rect Place(const Rect& area, double width, double height, Placement placement) {
   const double left = area.left + placement.fx * (area.width() - width);
@@ -45,10 +50,16 @@ std::optional<Placement> FixedPlacement(LegendLocation location) {
 
 constexpr double kObstacleCost = 1e9;
 
-double Cost(const Rect& box, const PanelLayout& main, const std::vector<Rect>& obstacles) {
+// An inset, the rectangle it zooms and the lines joining them are obstacles: a legend over them
+// would hide what the inset shows, or where it comes from.
+double Cost(const Rect& box, const PanelLayout& main, const std::vector<InsetLayout>& insets) {
   double cost = DataCovered(box, main);
-  for (const Rect& obstacle : obstacles) {
-    if (OverlapArea(box, obstacle) > 0) cost += kObstacleCost;
+  for (const InsetLayout& inset : insets) {
+    if (OverlapArea(box, inset.backdrop) > 0) cost += kObstacleCost;
+    if (OverlapArea(box, inset.source) > 0) cost += kObstacleCost;
+    for (const auto& [from, to] : inset.connectors) {
+      if (SegmentIntersectsRect(from, to, box)) cost += kObstacleCost;
+    }
   }
   return cost;
 }
@@ -57,7 +68,7 @@ double Cost(const Rect& box, const PanelLayout& main, const std::vector<Rect>& o
 
 std::optional<LegendLayout> LayoutLegend(const Axes& axes, const std::vector<LineStyle>& styles,
                                          const PanelLayout& main,
-                                         const std::vector<Rect>& obstacles, const Theme& theme,
+                                         const std::vector<InsetLayout>& insets, const Theme& theme,
                                          const TextMeasurer& measurer) {
   std::vector<std::size_t> entries;
   for (std::size_t s = 0; s < axes.series.size(); ++s) {
@@ -84,12 +95,18 @@ std::optional<LegendLayout> LayoutLegend(const Axes& axes, const std::vector<Lin
     legend.box = Place(area, width, height, *fixed);
   } else {
     double best = std::numeric_limits<double>::infinity();
-    for (const Placement& candidate : kCandidates) {
+    const auto consider = [&](Placement candidate) {
       const Rect box = Place(area, width, height, candidate);
-      const double cost = Cost(box, main, obstacles);
+      const double cost = Cost(box, main, insets);
       if (cost < best) {
         best = cost;
         legend.box = box;
+      }
+    };
+    for (const Placement& candidate : kCandidates) consider(candidate);
+    for (int row = 0; row <= kFinerSteps && best > 0; ++row) {
+      for (int col = 0; col <= kFinerSteps && best > 0; ++col) {
+        consider({static_cast<double>(col) / kFinerSteps, static_cast<double>(row) / kFinerSteps});
       }
     }
   }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/base/hash64.h"
 #include "core/base/join_names.h"
 #include "core/loader/element_rules.h"
 #include "core/loader/expression.h"
@@ -169,6 +170,7 @@ DiagramSpec ParseSpec(const XmlSource& source) {
   const XmlElement root = ParseXml(source);
   DiagramSpec spec;
   spec.path = source.path();
+  spec.content_hash = Fnv1a64(source.text());
   spec.origin = root.origin;
   if (root.name == "diagram") {
     spec.kind = FileKind::kDiagram;
@@ -184,7 +186,11 @@ DiagramSpec ParseSpec(const XmlSource& source) {
   }
   CheckAttributes(root, {"name"});
   const std::string* name = root.Find("name");
-  spec.name = name ? *name : std::filesystem::path(source.path()).stem().string();
+  // Without a name a diagram is named after its file; read from the standard input, "stdin".
+  const bool from_stdin = source.path() == XmlSource::kStandardInputName;
+  spec.name = name         ? *name
+              : from_stdin ? std::string("stdin")
+                           : std::filesystem::path(source.path()).stem().string();
   // A diagram's name is the folder its run writes into.
   if (spec.kind == FileKind::kDiagram) {
     ThrowIfProblem(root, "name", spec.name, FileNameProblem(spec.name));
