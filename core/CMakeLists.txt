@@ -19,6 +19,7 @@ blocksim_library(NAME core
     simulator_config.cc
     simulator_rosenbrock4.cc
     simulator_steppers.cc
+    time_grid.cc
   DEPS blocksim::base Eigen3::Eigen Boost::headers)
 # Boost 1.74's uBLAS, which rosenbrock4 needs, does not compile as C++20.
 set_source_files_properties(simulator_rosenbrock4.cc PROPERTIES COMPILE_OPTIONS "-std=c++17")

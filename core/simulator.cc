@@ -9,6 +9,7 @@
 #include "core/base/numbers.h"
 #include "core/sgn.h"
 #include "core/stepper.h"
+#include "core/time_grid.h"
 
 namespace blocksim {
 namespace {
@@ -24,6 +25,19 @@ void CheckConfig(const SimulatorConfig& config) {
   if (config.max_step < 0) fail("max-step must not be negative");
   if (config.output_step < 0) fail("output-step must not be negative");
   if (!(config.event_tolerance > 0)) fail("event-tolerance must be positive");
+  // Time must be able to advance by each interval at the run's times, or the run would stop at
+  // one time and never end.
+  const double resolution = TimeResolution(config.start, config.stop);
+  auto check_interval = [&](const std::string& what, double interval) {
+    if (interval >= resolution) return;
+    fail(what + " " + FormatNumber(interval) + " s is below the time resolution at the run's " +
+         "times, " + DescribeTimeResolution(config.start, config.stop) +
+         ": time could not advance by it");
+  };
+  check_interval("the span stop - start,", config.stop - config.start);
+  check_interval("step", config.step);
+  if (config.output_step > 0) check_interval("output-step", config.output_step);
+  if (config.max_step > 0) check_interval("max-step", config.max_step);
 }
 
 }  // namespace
@@ -56,6 +70,8 @@ Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
                           ? span / config_.output_step
                           : (IsFixedStep(config_.solver) ? span / config_.step : 1024.0);
   log_.Reserve(static_cast<size_t>(std::min(rows, 1e8)) + 16);
+  CheckSamplePeriods();
+  output_grid_ = TimeGrid(config_.start, config_.output_step > 0 ? config_.output_step : 1);
   stepper_ = MakeStepper(config_, RightHandSide{this, &Simulator::EvaluateRightHandSide});
   x_ = run_.continuous_initial_state();
   scratch_ = x_;
@@ -117,8 +133,25 @@ void Simulator::EvaluateOutputsAt(double time, const double* state) {
   std::memcpy(evaluated_state_.data(), state, bytes);
 }
 
+// Sample hits of a period below the time resolution round to the time they follow, and time
+// would stop there. Checked again at each run's start, since tuning may change a period.
+void Simulator::CheckSamplePeriods() const {
+  const double resolution = TimeResolution(config_.start, config_.stop);
+  for (int leaf = 0; leaf < model_.num_blocks(); ++leaf) {
+    const Block& block = run_.block(leaf);
+    if (block.discrete_state_size() == 0 || block.sample_time().period >= resolution) continue;
+    throw Error(model_.block_origin(leaf),
+                "block '" + model_.block_name(leaf) + "': sample period " +
+                    FormatNumber(block.sample_time().period) +
+                    " s is below the time resolution at the run's times, " +
+                    DescribeTimeResolution(config_.start, config_.stop) +
+                    ": its sample hits could not advance time");
+  }
+}
+
 // The first point of a run: the initial state at config.start, settled, checked and logged.
 void Simulator::Start() {
+  CheckSamplePeriods();
   stats_ = {};
   log_.Clear();
   run_.Reset();
@@ -314,7 +347,7 @@ double Simulator::LocateCrossing(double from, double to) {
 void Simulator::RecordGridPointsBefore(double time) {
   if (config_.output_step <= 0) return;
   for (;;) {
-    const double grid = config_.start + next_output_ * config_.output_step;
+    const double grid = output_grid_.At(next_output_);
     if (grid >= time - config_.event_tolerance) return;
     stepper_->StateAt(grid, scratch_);
     Evaluate(grid, scratch_);
@@ -374,12 +407,22 @@ void Simulator::ReportUnderflow(double time, double step) {
   throw SimulationError(message, time);
 }
 
+void Simulator::ReportStalledTime(double time, double limit) {
+  throw SimulationError("time cannot advance at t = " + FormatNumber(time) + ": the next step (to " +
+                            FormatNumber(limit) + ", the next sample hit, block time event or " +
+                            "stop) ends where it starts",
+                        time);
+}
+
 RunStats Simulator::Run() {
   const auto wall_start = std::chrono::steady_clock::now();
   Start();
   const double progress_interval = (config_.stop - config_.start) / 100;
   double next_progress = config_.start + progress_interval;
-  const double end_tolerance = 1e-12 * std::max(1.0, std::abs(config_.stop));
+  // A step ending this close to stop is the run's last: rounding in a sample hit or a grid time
+  // leaves no sliver step. Never more than a small part of the span (a run far from t = 0).
+  const double end_tolerance = std::min(1e-12 * std::max(1.0, std::abs(config_.stop)),
+                                        1e-6 * (config_.stop - config_.start));
   while (time_ < config_.stop - end_tolerance) {
     double limit = std::min(config_.stop, model_.NextScheduledTime(run_, time_));
     if (config_.stop - limit <= end_tolerance) limit = config_.stop;
@@ -390,6 +433,8 @@ RunStats Simulator::Run() {
     } catch (const StepSizeUnderflow& underflow) {
       ReportUnderflow(underflow.time, underflow.step);
     }
+    // Guards against a block's time event that rounds to the time it follows.
+    if (!(to > from)) ReportStalledTime(from, limit);
     bool restart = false;
     if (model_.num_zero_crossings() > 0) {
       Evaluate(to, stepper_->state());
@@ -410,7 +455,7 @@ RunStats Simulator::Run() {
     CheckFinite();
     if (restart) stepper_->Reset(time_, x_);
     ++stats_.steps;
-    const double grid = config_.start + next_output_ * config_.output_step;
+    const double grid = output_grid_.At(next_output_);
     if (config_.output_step <= 0) {
       Record(time_);
     } else if (std::abs(grid - time_) <= config_.event_tolerance) {

@@ -20,6 +20,7 @@
 #include "core/run_state.h"
 #include "core/signal_log.h"
 #include "core/simulator_config.h"
+#include "core/time_grid.h"
 
 namespace blocksim {
 
@@ -80,6 +81,8 @@ class Simulator {
   void Record(double time);
   void CheckFinite();
   [[noreturn]] void ReportUnderflow(double time, double step);
+  [[noreturn]] void ReportStalledTime(double time, double limit);
+  void CheckSamplePeriods() const;
 
   const CompiledModel& model_;
   RunState run_;
@@ -107,6 +110,7 @@ class Simulator {
   std::vector<double> last_reset_;
   std::vector<int> quick_resets_;
   double time_ = 0;
+  TimeGrid output_grid_;  // the log's rows when config.output_step > 0
   long next_output_ = 0;  // index of the next output-grid point
   std::function<void(double)> progress_;
   RunStats stats_;

@@ -1,17 +1,18 @@
 // The Boost.Odeint steppers behind the solver names. Three shapes cover them:
-//  - fixed (euler, rk4): steps on the grid start + k * step, cut short at a limit;
+//  - fixed (euler, rk4): steps on the grid start + k * step (TimeGrid), cut short at a limit;
 //  - dense output (dopri5, rosenbrock4): adaptive, with an interpolant over each step;
 //  - controlled (cash_karp54): adaptive without an interpolant; states inside a step come from a
 //    fresh sub-step of the same method.
 // rosenbrock4 lives in simulator_rosenbrock4.cc.
 
+#include <algorithm>
 #include <boost/numeric/odeint.hpp>
-#include <cmath>
-#include <limits>
+#include <cstdint>
 
 #include "core/base/errors.h"
 #include "core/base/join_names.h"
 #include "core/stepper.h"
+#include "core/time_grid.h"
 
 namespace blocksim {
 namespace {
@@ -56,21 +57,21 @@ template <class PlainStepper>
 class FixedStepper final : public SubSteppingStepper<PlainStepper> {
  public:
   FixedStepper(RightHandSide system, double start, double step)
-      : SubSteppingStepper<PlainStepper>(system), start_(start), step_(step) {}
+      : SubSteppingStepper<PlainStepper>(system), grid_(start, step) {}
 
   double Step(double limit) override {
     this->BeginStep();
     // The next grid point; a sliver left by an event just before a grid point joins the step.
-    const double k = std::floor((this->t0_ - start_) / step_ + 1e-6);
-    const double end = std::min(start_ + (k + 1) * step_, limit);
+    std::int64_t next = grid_.IndexAtOrBefore(this->t0_) + 1;
+    if (grid_.At(next) - this->t0_ < 1e-6 * grid_.step()) ++next;
+    const double end = std::min(grid_.At(next), limit);
     this->plain_.do_step(this->system_, this->x0_, this->t0_, this->x1_, end - this->t0_);
     this->t1_ = end;
     return end;
   }
 
  private:
-  double start_;
-  double step_;
+  TimeGrid grid_;
 };
 
 // odeint's step adjuster, counting the trial steps the error control refuses: it is asked for a
@@ -174,9 +175,7 @@ class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
 
 }  // namespace
 
-double MinimumStep(double time) {
-  return 1e3 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(time));
-}
+double MinimumStep(double time) { return TimeResolution(time, time); }
 
 std::unique_ptr<Stepper> MakeStepper(const SimulatorConfig& config, RightHandSide system) {
   if (config.solver == "euler") {
