@@ -168,7 +168,35 @@ void Simulator::Start() {
   Record(time_);
   next_output_ = 1;
   rejected_before_ = stepper_->rejected_steps();
+  profiled_rejections_ = rejected_before_;
+  if (profile_) *profile_ = {};
   stepper_->Reset(time_, x_);
+}
+
+void Simulator::EnableStepProfile(bool on) {
+  if (!on) {
+    profile_.reset();
+    return;
+  }
+  profile_.emplace();
+  function_leaf_.assign(model_.num_zero_crossings(), -1);
+  for (int leaf = 0; leaf < model_.num_blocks(); ++leaf) {
+    std::fill_n(function_leaf_.begin() + model_.slots(leaf).mode_offset,
+                model_.block(leaf).num_zero_crossings(), leaf);
+  }
+}
+
+// The state with the largest scaled error in the last trial step's error estimate, or -1. The
+// estimate takes the step again: its evaluations are no part of the run's counts, and the
+// outputs of the step's end are evaluated again when next asked for.
+int Simulator::LimitingState() {
+  const long evaluations = stats_.derivative_evaluations;
+  const bool estimated = stepper_->ScaledErrors(profile_errors_);
+  stats_.derivative_evaluations = evaluations;
+  outputs_valid_ = false;
+  if (!estimated || profile_errors_.empty()) return -1;
+  return static_cast<int>(std::max_element(profile_errors_.begin(), profile_errors_.end()) -
+                          profile_errors_.begin());
 }
 
 void Simulator::SetProgressCallback(std::function<void(double)> callback) {
@@ -332,6 +360,11 @@ double Simulator::LocateCrossing(double from, double to) {
   stepper_->StateAt(after, x_);
   Evaluate(after, x_);
   model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
+  located_function_ = 0;
+  while (located_function_ + 1 < static_cast<int>(crossing_functions_.size()) &&
+         !Crossed(located_function_)) {
+    ++located_function_;
+  }
   // A function that switched at the step's start and is back across at once is sliding along
   // its surface: with either mode it heads for the other side. A state reset at the start
   // explains an immediate return (a bounce), so it does not count.
@@ -435,6 +468,7 @@ RunStats Simulator::Run() {
     }
     // Guards against a block's time event that rounds to the time it follows.
     if (!(to > from)) ReportStalledTime(from, limit);
+    const int limiting_state = profile_ ? LimitingState() : -1;
     bool restart = false;
     if (model_.num_zero_crossings() > 0) {
       Evaluate(to, stepper_->state());
@@ -443,6 +477,7 @@ RunStats Simulator::Run() {
         to = LocateCrossing(from, to);
         ++stats_.events;
         restart = true;
+        if (profile_) profile_->events.push_back({to, function_leaf_[located_function_]});
       }
     }
     RecordGridPointsBefore(to);
@@ -455,6 +490,12 @@ RunStats Simulator::Run() {
     CheckFinite();
     if (restart) stepper_->Reset(time_, x_);
     ++stats_.steps;
+    if (profile_) {
+      const long rejected = stepper_->rejected_steps();
+      profile_->steps.push_back(
+          {time_, time_ - from, static_cast<int>(rejected - profiled_rejections_), limiting_state});
+      profiled_rejections_ = rejected;
+    }
     const double grid = output_grid_.At(next_output_);
     if (config_.output_step <= 0) {
       Record(time_);

@@ -13,6 +13,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "core/run_state.h"
 #include "core/signal_log.h"
 #include "core/simulator_config.h"
+#include "core/step_profile.h"
 #include "core/time_grid.h"
 
 namespace blocksim {
@@ -46,6 +48,12 @@ class Simulator {
   // This run's state: tune parameters here (RunState::SetParameter) before Run().
   RunState& state() { return run_; }
   const RunState& state() const { return run_; }
+
+  // Records where the steps of each run go (step_profile.h). Off by default: the loop then pays
+  // one test per step, and no error estimate is taken again.
+  void EnableStepProfile(bool on);
+  // The last run's profile, or nullptr when profiling is off.
+  const StepProfile* step_profile() const { return profile_ ? &*profile_ : nullptr; }
 
   // Called with the simulated time about every 1 % of the run, for progress displays.
   void SetProgressCallback(std::function<void(double time)> callback);
@@ -82,6 +90,7 @@ class Simulator {
   void CheckFinite();
   [[noreturn]] void ReportUnderflow(double time, double step);
   [[noreturn]] void ReportStalledTime(double time, double limit);
+  int LimitingState();
   void CheckSamplePeriods() const;
 
   const CompiledModel& model_;
@@ -115,6 +124,11 @@ class Simulator {
   std::function<void(double)> progress_;
   RunStats stats_;
   long rejected_before_ = 0;  // the stepper's count when this run started
+  int located_function_ = -1;  // the first function that crossed at the last located event
+  std::optional<StepProfile> profile_;
+  std::vector<int> function_leaf_;  // per zero-crossing function, its leaf (when profiling)
+  std::vector<double> profile_errors_;
+  long profiled_rejections_ = 0;  // the stepper's count at the last profiled step
   // The first non-finite output seen in a derivative evaluation since the last major step, and
   // when: a NaN made at a stage inside a step shows at the step's end only in the states it
   // reached, and the error should name the block that made it.

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <boost/numeric/odeint.hpp>
+#include <cmath>
 #include <cstdint>
 
 #include "core/base/errors.h"
@@ -74,6 +75,17 @@ class FixedStepper final : public SubSteppingStepper<PlainStepper> {
   TimeGrid grid_;
 };
 
+// What odeint's default error checker divides the error of element i by, so that a scaled error
+// of 1 is what the controller accepts: atol + rtol (|x_i| + h |x'_i|) at the step's start.
+void ScaleErrors(const State& error, const State& x, const State& rate, double step,
+                 const SimulatorConfig& config, State& scaled) {
+  scaled.resize(error.size());
+  for (size_t i = 0; i < error.size(); ++i) {
+    scaled[i] = std::abs(error[i]) /
+                (config.atol + config.rtol * (std::abs(x[i]) + step * std::abs(rate[i])));
+  }
+}
+
 // odeint's step adjuster, counting the trial steps the error control refuses: it is asked for a
 // shorter step exactly when a trial step's error is too large (a step refused only for being
 // longer than max_step is not counted, as its error was never estimated).
@@ -105,6 +117,7 @@ class Dopri5Stepper final : public Stepper {
  public:
   Dopri5Stepper(RightHandSide system, const SimulatorConfig& config)
       : system_(system),
+        config_(config),
         dense_(Dopri5Controlled({config.atol, config.rtol}, {config.max_step, &rejected_steps_})),
         next_step_(config.step) {}
 
@@ -131,9 +144,24 @@ class Dopri5Stepper final : public Stepper {
   const State& state() const override { return dense_.current_state(); }
   void StateAt(double time, State& state) override { dense_.calc_state(time, state); }
 
+  bool ScaledErrors(State& scaled) override {
+    const double start = dense_.previous_time();
+    const double step = dense_.current_time() - start;
+    const State& x = dense_.previous_state();
+    for (State* v : {&rate_, &end_, &end_rate_, &error_}) v->resize(x.size());
+    system_(x, rate_, start);
+    plain_.do_step(system_, x, rate_, start, end_, end_rate_, step, error_);
+    ScaleErrors(error_, x, rate_, step, config_, scaled);
+    return true;
+  }
+
  private:
   RightHandSide system_;
+  SimulatorConfig config_;
   odeint::dense_output_runge_kutta<Dopri5Controlled> dense_;
+  // For ScaledErrors only.
+  odeint::runge_kutta_dopri5<State> plain_;
+  State rate_, end_, end_rate_, error_;
   double next_step_;
   State scratch_;  // initialize() must not read the state it overwrites
   bool warmed_up_ = false;
@@ -145,6 +173,7 @@ class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
  public:
   CashKarpStepper(RightHandSide system, const SimulatorConfig& config)
       : SubSteppingStepper(system),
+        config_(config),
         controlled_({config.atol, config.rtol}, {config.max_step, &rejected_steps_}),
         next_step_(config.step) {}
 
@@ -168,7 +197,18 @@ class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
     return t1_;
   }
 
+  bool ScaledErrors(State& scaled) override {
+    const double step = t1_ - t0_;
+    for (State* v : {&rate_, &end_, &error_}) v->resize(x0_.size());
+    system_(x0_, rate_, t0_);
+    plain_.do_step(system_, x0_, rate_, t0_, end_, step, error_);
+    ScaleErrors(error_, x0_, rate_, step, config_, scaled);
+    return true;
+  }
+
  private:
+  SimulatorConfig config_;
+  State rate_, end_, error_;  // for ScaledErrors only
   Controlled<CashKarp54> controlled_;
   double next_step_;
 };

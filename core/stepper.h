@@ -49,6 +49,14 @@ class Stepper {
   // a fresh sub-step from the step's start (fixed and controlled steppers).
   virtual void StateAt(double time, std::vector<double>& state) = 0;
 
+  // For a step profile: the solver's error estimate of the last step, element by element, scaled
+  // as its error control scales it (step_profile.h); false for a solver without one. Takes the
+  // step again from its start, so it costs a step's derivative evaluations.
+  virtual bool ScaledErrors(std::vector<double>& scaled) {
+    (void)scaled;
+    return false;
+  }
+
   long rejected_steps() const { return rejected_steps_; }
 
  protected:

@@ -11,6 +11,7 @@ blocksim_test(NAME engine_tests
     simulation_errors_test.cc
     solver_accuracy_test.cc
     state_reset_test.cc
+    step_profile_test.cc
     time_grid_test.cc
   DEPS blocksim_test_support blocksim::loader blocksim::blocks Threads::Threads)
 
