@@ -28,7 +28,7 @@ ProfiledRun RunProfiled(Diagram diagram, const SimulatorConfig& config, double w
   const CompiledModel model = CompiledModel::Compile(std::move(diagram));
   Simulator simulator(model, config, {});
   simulator.EnableStepProfile(true);
-  ProfiledRun run{simulator.Run(), *simulator.step_profile()};
+  ProfiledRun run{simulator.Run(), *simulator.step_profile(), "", 0, 0};
   std::map<int, int> counts;
   for (const ProfiledStep& step : run.profile.steps) {
     if (step.time > window) continue;
