@@ -41,6 +41,7 @@ add_library(blocksim_app STATIC
   shard_manifest.cc
   slurm_script.cc
   stale_outputs.cc
+  step_profile_output.cc
   study_run_overrides.cc
   study_runner.cc
   sweep_command.cc

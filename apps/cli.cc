@@ -129,6 +129,9 @@ CLI::App* AddRun(CLI::App& app, Commands& c) {
       ->check(kPositiveSeconds);
   run->add_flag("--csv-units", c.run.csv_units,
                 "Write units into signals.csv's header: \"time [s]\", \"y [rad/s]\"");
+  run->add_flag("--step-profile", c.run.step_profile,
+                "Record where the solver's steps went: \"step_profile\" in metrics.json and "
+                "step_profile.png (step size against time)");
   run->add_flag("-q,--quiet", c.run.quiet, "Print nothing but errors");
   return run;
 }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <variant>
 
+#include "apps/step_profile_output.h"
 #include "apps/version.h"
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
@@ -148,6 +149,9 @@ Json MetricsJson(const PreparedDiagram& prepared, const LoadOptions& options,
     signals[log.names()[column]] = std::move(summary);
   }
   metrics["signals"] = std::move(signals);
+  if (const StepProfile* profile = simulator.step_profile()) {
+    metrics["step_profile"] = StepProfileJson(*profile, prepared.model(), simulator.config());
+  }
   if (outcome.status != RunStatus::kOk) {
     metrics["error"] = outcome.error;
     metrics["error_time"] = outcome.error_time ? Json(*outcome.error_time) : Json();

@@ -10,6 +10,7 @@
 //            CompiledModel::PerformanceIndices names them (an array for a vector),
 //   index_units {name: unit},
 //   signals  {column: {unit, min, min_time, max, max_time, final}} for every logged column,
+//   step_profile (with --step-profile only; apps/step_profile_output.h),
 // and only when the run did not finish:
 //   error, error_time (a simulation error's time, else null), time_reached,
 //   kept  the files this run wrote (signals.csv up to time_reached, and metrics.json),

@@ -18,6 +18,7 @@
 #include "apps/progress_bar.h"
 #include "apps/run_watch.h"
 #include "apps/stale_outputs.h"
+#include "apps/step_profile_output.h"
 #include "apps/study_run_overrides.h"
 #include "core/base/errors.h"
 #include "core/base/numbers.h"
@@ -90,6 +91,12 @@ RunOutcome WriteOutputs(const PreparedDiagram& prepared, RunOutcome outcome,
       renderer::RenderPng(BuildFigure(spec, simulator.log()), path.string());
     });
   }
+  if (const StepProfile* profile = simulator.step_profile();
+      profile && outcome.status == RunStatus::kOk && !options.no_figures) {
+    write(kStepProfileFigure, [&](const fs::path& path) {
+      renderer::RenderPng(StepProfileFigure(*profile, prepared.loaded().name), path.string());
+    });
+  }
   outcome.kept.push_back("metrics.json");
   if (outcome.status != RunStatus::kOk || options.no_figures) {
     outcome.stale = FilesNotRewritten(dir, {outcome.kept.begin(), outcome.kept.end()});
@@ -120,6 +127,7 @@ RunStatus RunFile(const std::string& file, const RunOptions& options, const Bloc
     const fs::path dir = fs::path(options.output_dir) / name;
     CreateOutputDirectory(dir);
     const FolderLock lock(dir);
+    prepared.simulator().EnableStepProfile(options.step_profile);
     const RunOutcome outcome = WriteOutputs(
         prepared,
         Simulate(prepared.simulator(), file, name, options.progress && !options.quiet, watch, err),

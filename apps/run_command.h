@@ -29,6 +29,7 @@ struct RunOptions {
   bool progress = false;                  // draw a progress bar on `err` (unless quiet)
   std::optional<double> timeout_seconds;  // --timeout: the wall time each diagram may take
   bool csv_units = false;                 // --csv-units: "y [rad/s]" in signals.csv's header
+  bool step_profile = false;              // --step-profile: apps/step_profile_output.h
 };
 
 // The exit status of a run stopped by --timeout, as timeout(1) reports it.

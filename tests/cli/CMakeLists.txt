@@ -18,6 +18,7 @@ blocksim_test(NAME cli_tests
     run_test.cc
     runs_csv_test.cc
     slurm_script_test.cc
+    step_profile_test.cc
     study_runner_test.cc
     sweep_interrupt_test.cc
     sweep_progress_test.cc
