@@ -92,8 +92,8 @@ Json Table(const StepProfile& profile, const CompiledModel& model, const Simulat
   for (int k = 0; k < kStepProfileBins; ++k) {
     const Bin& bin = bins[k];
     const int limiting = MostCounted(bin.limiting);
-    rows.push_back({edges.At(k), edges.At(k + 1), bin.steps,
-                    bin.rejected, bin.events, bin.steps ? Json(bin.min_step) : Json(),
+    rows.push_back({edges.At(k), edges.At(k + 1), bin.steps, bin.rejected, bin.events,
+                    bin.steps ? Json(bin.min_step) : Json(),
                     bin.steps ? Json(bin.max_step) : Json(),
                     limiting >= 0 ? Json(model.DescribeContinuousState(limiting)) : Json()});
   }

@@ -441,8 +441,9 @@ void Simulator::ReportUnderflow(double time, double step) {
 }
 
 void Simulator::ReportStalledTime(double time, double limit) {
-  throw SimulationError("time cannot advance at t = " + FormatNumber(time) + ": the next step (to " +
-                            FormatNumber(limit) + ", the next sample hit, block time event or " +
+  throw SimulationError("time cannot advance at t = " + FormatNumber(time) +
+                            ": the next step (to " + FormatNumber(limit) +
+                            ", the next sample hit, block time event or " +
                             "stop) ends where it starts",
                         time);
 }

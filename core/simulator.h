@@ -123,7 +123,7 @@ class Simulator {
   long next_output_ = 0;  // index of the next output-grid point
   std::function<void(double)> progress_;
   RunStats stats_;
-  long rejected_before_ = 0;  // the stepper's count when this run started
+  long rejected_before_ = 0;   // the stepper's count when this run started
   int located_function_ = -1;  // the first function that crossed at the last located event
   std::optional<StepProfile> profile_;
   std::vector<int> function_leaf_;  // per zero-crossing function, its leaf (when profiling)

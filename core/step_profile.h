@@ -15,9 +15,9 @@
 namespace blocksim {
 
 struct ProfiledStep {
-  double time = 0;         // the step's end
-  double size = 0;         // its length: end - start
-  int rejected = 0;        // trial steps refused before it was accepted
+  double time = 0;          // the step's end
+  double size = 0;          // its length: end - start
+  int rejected = 0;         // trial steps refused before it was accepted
   int limiting_state = -1;  // continuous state index; -1 without an error estimate
 };
 

@@ -13,7 +13,7 @@ namespace blocksim {
 namespace {
 
 constexpr std::int64_t kExactIntegers = std::int64_t{1} << 53;  // doubles hold every integer below
-constexpr int kExactPowersOfTen = 22;                            // 10^22 is the last exact double
+constexpr int kExactPowersOfTen = 22;                           // 10^22 is the last exact double
 
 // A double as digits * 10^-places, from its shortest round-trip text ("1e-04": 1 and 4).
 struct Decimal {
@@ -101,8 +101,8 @@ double TimeResolution(double start, double stop) {
 std::string DescribeTimeResolution(double start, double stop) {
   char resolution[32];
   std::snprintf(resolution, sizeof resolution, "%.3g", TimeResolution(start, stop));
-  return std::string(resolution) + " s at t = " +
-         FormatNumber(std::max(std::abs(start), std::abs(stop))) +
+  return std::string(resolution) +
+         " s at t = " + FormatNumber(std::max(std::abs(start), std::abs(stop))) +
          " (1000 units in the last place)";
 }
 

@@ -2,6 +2,8 @@
 // k times, so grid times are the doubles nearest to their decimal values and print as written;
 // a run whose time could not advance at double precision is refused before it starts.
 
+#include "core/time_grid.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -10,7 +12,6 @@
 #include "core/base/errors.h"
 #include "core/base/numbers.h"
 #include "core/loader/diagram_loader.h"
-#include "core/time_grid.h"
 #include "tests/core/decay_diagram.h"
 #include "tests/support/error_expectations.h"
 #include "tests/support/source_tree.h"
@@ -93,8 +94,9 @@ TEST(TimeGrid, IntervalsBelowTheTimeResolutionAreRefused) {
   config.start = 1e7;
   config.stop = 1e7 + 1;
   config.step = 1e-6;
-  EXPECT_TRUE(RefusedWith(config, "step 1e-06 s is below the time resolution at the run's "
-                                  "times, 2.22e-06 s at t = 10000001"));
+  EXPECT_TRUE(RefusedWith(config,
+                          "step 1e-06 s is below the time resolution at the run's "
+                          "times, 2.22e-06 s at t = 10000001"));
   config.step = 1e-4;
   config.output_step = 1e-300;
   EXPECT_TRUE(RefusedWith(config, "output-step 1e-300 s is below the time resolution"));

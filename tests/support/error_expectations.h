@@ -13,6 +13,6 @@ namespace blocksim::test_support {
 // Passes when `action` throws a blocksim::Error whose origin is exactly `origin` and whose
 // message contains every fragment.
 ::testing::AssertionResult FailsAt(const std::function<void()>& action, const std::string& origin,
-                                 const std::vector<std::string>& fragments);
+                                   const std::vector<std::string>& fragments);
 
 }  // namespace blocksim::test_support
