@@ -24,6 +24,7 @@ blocksim_test(NAME cli_tests
     sweep_progress_test.cc
     sweep_summary_test.cc
     sweep_test.cc
+    time_grid_cli_test.cc
   DEPS blocksim_test_support blocksim_app PNG::PNG Threads::Threads)
 target_compile_definitions(cli_tests PRIVATE BLOCKSIM_EXE="$<TARGET_FILE:blocksim>")
 add_dependencies(cli_tests blocksim)
