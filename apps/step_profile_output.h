@@ -10,7 +10,7 @@
 //                                       max_step, limiting_state (the state that limited most of
 //                                       the interval's steps, or null)
 // A step counts in the interval that holds its end; limiting states need an error estimate
-// (dopri5, cash_karp54), so fixed-step runs and rosenbrock4 report none.
+// (dopri5, cash_karp54, rosenbrock4), so fixed-step runs report none.
 
 #include <nlohmann/json.hpp>
 #include <string>

@@ -14,6 +14,7 @@
 
 #define BOOST_UBLAS_TYPE_CHECK 0
 
+#include <algorithm>
 #include <boost/core/ref.hpp>
 #include <boost/numeric/odeint.hpp>
 #include <boost/numeric/odeint/stepper/rosenbrock4.hpp>
@@ -77,7 +78,9 @@ class Rosenbrock4Stepper final : public Stepper {
       : functions_{system, {}, {}, {}},
         controller_(config.atol, config.rtol, config.max_step, &rejected_steps_),
         dense_(boost::ref(controller_)),
-        next_step_(config.step) {}
+        next_step_(config.step),
+        atol_(config.atol),
+        rtol_(config.rtol) {}
 
   void Reset(double time, const State& state) override {
     functions_.Resize(state.size());
@@ -102,6 +105,22 @@ class Rosenbrock4Stepper final : public Stepper {
   }
 
   const State& state() const override { return current_; }
+
+  // Scaled as rosenbrock4's controller scales it: |err_i| / (atol + rtol max(|x_i|, |x_i new|)).
+  bool ScaledErrors(State& scaled) override {
+    const double start = dense_.previous_time();
+    const Vector& x = dense_.previous_state();
+    end_.resize(x.size());
+    error_.resize(x.size());
+    plain_.do_step(std::make_pair(Derivatives{&functions_}, Jacobian{&functions_}), x, start, end_,
+                   dense_.current_time() - start, error_);
+    scaled.resize(x.size());
+    for (size_t i = 0; i < x.size(); ++i) {
+      scaled[i] =
+          std::abs(error_[i]) / (atol_ + rtol_ * std::max(std::abs(x[i]), std::abs(end_[i])));
+    }
+    return true;
+  }
 
   void StateAt(double time, State& state) override {
     dense_.calc_state(time, interpolated_);
@@ -155,6 +174,10 @@ class Rosenbrock4Stepper final : public Stepper {
   double next_step_;
   State current_;
   Vector interpolated_;
+  // For ScaledErrors only.
+  double atol_, rtol_;
+  odeint::rosenbrock4<double> plain_;
+  Vector end_, error_;
 };
 
 }  // namespace

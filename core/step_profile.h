@@ -6,8 +6,10 @@
 //
 // The state that limited a step is the one with the largest scaled error in the solver's error
 // estimate of the trial step the error control accepted, measured as the controller measures it:
-//   |err_i| / (atol + rtol (|x_i| + h |x'_i|))       (odeint's default error checker)
-// at the step's start. Steps the solver cut short (at a sample hit, a time event, stop) count
+//   |err_i| / (atol + rtol (|x_i| + h |x'_i|))       dopri5, cash_karp54 (odeint's default
+//                                                     error checker, at the step's start)
+//   |err_i| / (atol + rtol max(|x_i|, |x_i new|))     rosenbrock4 (its controller)
+// Steps the solver cut short (at a sample hit, a time event, stop) count
 // too; fixed-step solvers have no error estimate and report no limiting state.
 
 #include <vector>

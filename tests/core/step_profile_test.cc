@@ -109,7 +109,7 @@ TEST(StepProfile, TheFastStateLimitsTheStep) {
   // well above the tolerance (exp(-100 t) is 1e-8 at t = 0.18).
   SimulatorConfig config;
   config.stop = 1;
-  for (const std::string solver : {"dopri5", "cash_karp54"}) {
+  for (const std::string solver : {"dopri5", "cash_karp54", "rosenbrock4"}) {
     config.solver = solver;
     const ProfiledRun run = RunProfiled(FastAndSlow(), config, 0.1);
     ExpectTotalsAgree(run, config);
