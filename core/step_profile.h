@@ -9,8 +9,8 @@
 //   |err_i| / (atol + rtol (|x_i| + h |x'_i|))       dopri5, cash_karp54 (odeint's default
 //                                                     error checker, at the step's start)
 //   |err_i| / (atol + rtol max(|x_i|, |x_i new|))     rosenbrock4 (its controller)
-// Steps the solver cut short (at a sample hit, a time event, stop) count
-// too; fixed-step solvers have no error estimate and report no limiting state.
+// Steps the solver cut short (at a sample hit, a time event, stop) count too; fixed-step solvers
+// have no error estimate and report no limiting state.
 
 #include <vector>
 
