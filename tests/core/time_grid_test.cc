@@ -33,6 +33,11 @@ TEST(TimeGrid, DecimalGridTimesAreTheNearestDoubles) {
   const TimeGrid shifted(2.5, 0.3);
   for (std::int64_t k = 0; k <= 1000; ++k) ASSERT_EQ(shifted.At(k), (25 + 3 * k) / 10.0) << k;
   EXPECT_EQ(FormatNumber(shifted.At(7)), "4.6");
+  // Before zero: (-10 + k) / 10 for start -1 and step 0.1; 13 * 0.1 - 1 is 0.30000000000000004.
+  const TimeGrid negative(-1, 0.1);
+  EXPECT_EQ(negative.At(13), 0.3);
+  EXPECT_EQ(negative.At(3), -0.7);
+  EXPECT_EQ(negative.IndexAtOrBefore(0.3), 13);
 }
 
 TEST(TimeGrid, IndicesRoundTripFarFromZero) {
