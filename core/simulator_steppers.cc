@@ -1,17 +1,19 @@
 // The Boost.Odeint steppers behind the solver names. Three shapes cover them:
-//  - fixed (euler, rk4): steps on the grid start + k * step, cut short at a limit;
+//  - fixed (euler, rk4): steps on the grid start + k * step (TimeGrid), cut short at a limit;
 //  - dense output (dopri5, rosenbrock4): adaptive, with an interpolant over each step;
 //  - controlled (cash_karp54): adaptive without an interpolant; states inside a step come from a
 //    fresh sub-step of the same method.
 // rosenbrock4 lives in simulator_rosenbrock4.cc.
 
+#include <algorithm>
 #include <boost/numeric/odeint.hpp>
 #include <cmath>
-#include <limits>
+#include <cstdint>
 
 #include "core/base/errors.h"
 #include "core/base/join_names.h"
 #include "core/stepper.h"
+#include "core/time_grid.h"
 
 namespace blocksim {
 namespace {
@@ -56,22 +58,33 @@ template <class PlainStepper>
 class FixedStepper final : public SubSteppingStepper<PlainStepper> {
  public:
   FixedStepper(RightHandSide system, double start, double step)
-      : SubSteppingStepper<PlainStepper>(system), start_(start), step_(step) {}
+      : SubSteppingStepper<PlainStepper>(system), grid_(start, step) {}
 
   double Step(double limit) override {
     this->BeginStep();
     // The next grid point; a sliver left by an event just before a grid point joins the step.
-    const double k = std::floor((this->t0_ - start_) / step_ + 1e-6);
-    const double end = std::min(start_ + (k + 1) * step_, limit);
+    std::int64_t next = grid_.IndexAtOrBefore(this->t0_) + 1;
+    if (grid_.At(next) - this->t0_ < 1e-6 * grid_.step()) ++next;
+    const double end = std::min(grid_.At(next), limit);
     this->plain_.do_step(this->system_, this->x0_, this->t0_, this->x1_, end - this->t0_);
     this->t1_ = end;
     return end;
   }
 
  private:
-  double start_;
-  double step_;
+  TimeGrid grid_;
 };
+
+// What odeint's default error checker divides the error of element i by, so that a scaled error
+// of 1 is what the controller accepts: atol + rtol (|x_i| + h |x'_i|) at the step's start.
+void ScaleErrors(const State& error, const State& x, const State& rate, double step,
+                 const SimulatorConfig& config, State& scaled) {
+  scaled.resize(error.size());
+  for (size_t i = 0; i < error.size(); ++i) {
+    scaled[i] = std::abs(error[i]) /
+                (config.atol + config.rtol * (std::abs(x[i]) + step * std::abs(rate[i])));
+  }
+}
 
 // odeint's step adjuster, counting the trial steps the error control refuses: it is asked for a
 // shorter step exactly when a trial step's error is too large (a step refused only for being
@@ -104,6 +117,7 @@ class Dopri5Stepper final : public Stepper {
  public:
   Dopri5Stepper(RightHandSide system, const SimulatorConfig& config)
       : system_(system),
+        config_(config),
         dense_(Dopri5Controlled({config.atol, config.rtol}, {config.max_step, &rejected_steps_})),
         next_step_(config.step) {}
 
@@ -130,9 +144,24 @@ class Dopri5Stepper final : public Stepper {
   const State& state() const override { return dense_.current_state(); }
   void StateAt(double time, State& state) override { dense_.calc_state(time, state); }
 
+  bool ScaledErrors(State& scaled) override {
+    const double start = dense_.previous_time();
+    const double step = dense_.current_time() - start;
+    const State& x = dense_.previous_state();
+    for (State* v : {&rate_, &end_, &end_rate_, &error_}) v->resize(x.size());
+    system_(x, rate_, start);
+    plain_.do_step(system_, x, rate_, start, end_, end_rate_, step, error_);
+    ScaleErrors(error_, x, rate_, step, config_, scaled);
+    return true;
+  }
+
  private:
   RightHandSide system_;
+  SimulatorConfig config_;
   odeint::dense_output_runge_kutta<Dopri5Controlled> dense_;
+  // For ScaledErrors only.
+  odeint::runge_kutta_dopri5<State> plain_;
+  State rate_, end_, end_rate_, error_;
   double next_step_;
   State scratch_;  // initialize() must not read the state it overwrites
   bool warmed_up_ = false;
@@ -144,6 +173,7 @@ class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
  public:
   CashKarpStepper(RightHandSide system, const SimulatorConfig& config)
       : SubSteppingStepper(system),
+        config_(config),
         controlled_({config.atol, config.rtol}, {config.max_step, &rejected_steps_}),
         next_step_(config.step) {}
 
@@ -167,16 +197,25 @@ class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
     return t1_;
   }
 
+  bool ScaledErrors(State& scaled) override {
+    const double step = t1_ - t0_;
+    for (State* v : {&rate_, &end_, &error_}) v->resize(x0_.size());
+    system_(x0_, rate_, t0_);
+    plain_.do_step(system_, x0_, rate_, t0_, end_, step, error_);
+    ScaleErrors(error_, x0_, rate_, step, config_, scaled);
+    return true;
+  }
+
  private:
+  SimulatorConfig config_;
+  State rate_, end_, error_;  // for ScaledErrors only
   Controlled<CashKarp54> controlled_;
   double next_step_;
 };
 
 }  // namespace
 
-double MinimumStep(double time) {
-  return 1e3 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::abs(time));
-}
+double MinimumStep(double time) { return TimeResolution(time, time); }
 
 std::unique_ptr<Stepper> MakeStepper(const SimulatorConfig& config, RightHandSide system) {
   if (config.solver == "euler") {

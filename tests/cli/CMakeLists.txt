@@ -21,11 +21,13 @@ blocksim_test(NAME cli_tests
     run_test.cc
     runs_csv_test.cc
     slurm_script_test.cc
+    step_profile_test.cc
     study_runner_test.cc
     sweep_interrupt_test.cc
     sweep_progress_test.cc
     sweep_summary_test.cc
     sweep_test.cc
+    time_grid_cli_test.cc
     validate_test.cc
   DEPS blocksim_test_support blocksim_app PNG::PNG Threads::Threads)
 target_compile_definitions(cli_tests PRIVATE BLOCKSIM_EXE="$<TARGET_FILE:blocksim>")
