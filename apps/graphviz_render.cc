@@ -71,6 +71,16 @@ struct ContextFree {
   void operator()(GVC_t* context) const { gvFreeContext(context); }
 };
 
+// One Graphviz context for the process, made at its first drawing; gvContext() loads the
+// installed plugins (the config6 file): dot layout, SVG and cairo PNG. Graphviz 2.42's pango
+// plugin remembers the last font it measured by a pointer to the font name the context owns,
+// so a drawing made after an earlier context was freed would read freed memory (AddressSanitizer
+// found it in a process that draws twice).
+GVC_t* ProcessContext() {
+  static const std::unique_ptr<GVC_t, ContextFree> context(gvContext());
+  return context.get();
+}
+
 void StyleGraph(Agraph_t* root, const DiagramGraph& graph) {
   agattr(root, AGRAPH, Chars("rankdir"), Chars("LR"));
   agattr(root, AGRAPH, Chars("bgcolor"), Chars("white"));
@@ -171,17 +181,16 @@ void AddEdges(Agraph_t* root, const DiagramGraph& graph, const std::vector<Agnod
 std::vector<std::string> RenderWithGraphviz(const DiagramGraph& graph, const std::string& format,
                                             const std::string& path) {
   GraphvizMessages messages;
-  // gvContext() loads the installed plugins (the config6 file): dot layout, SVG and cairo PNG.
-  const std::unique_ptr<GVC_t, ContextFree> context(gvContext());
+  GVC_t* context = ProcessContext();
   const std::unique_ptr<Agraph_t, GraphClose> root(agopen(Chars("diagram"), Agdirected, nullptr));
   StyleGraph(root.get(), graph);
   const std::vector<Agraph_t*> clusters = AddClusters(root.get(), graph);
   const std::vector<Agnode_t*> nodes = AddNodes(root.get(), graph, clusters);
   AlignPorts(graph, clusters, nodes);
   AddEdges(root.get(), graph, nodes);
-  if (gvLayout(context.get(), root.get(), "dot") != 0) Fail("lay out the diagram", messages);
-  const int rendered = gvRenderFilename(context.get(), root.get(), format.c_str(), path.c_str());
-  gvFreeLayout(context.get(), root.get());
+  if (gvLayout(context, root.get(), "dot") != 0) Fail("lay out the diagram", messages);
+  const int rendered = gvRenderFilename(context, root.get(), format.c_str(), path.c_str());
+  gvFreeLayout(context, root.get());
   if (rendered != 0) Fail("write the " + format + " image", messages);
   return messages.Lines();
 }

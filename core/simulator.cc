@@ -122,15 +122,16 @@ void Simulator::EvaluateOutputsAt(double time, const double* state) {
   buffers.time = time;
   buffers.continuous = state;
   const size_t bytes = evaluated_state_.size() * sizeof(double);
-  // Bit for bit, so that a skipped evaluation is certain to have given the same signals.
+  // Bit for bit, so that a skipped evaluation is certain to have given the same signals. A model
+  // without continuous states has no state to compare (and memcmp may not see a null pointer).
   if (outputs_valid_ && std::memcmp(&time, &evaluated_time_, sizeof time) == 0 &&
-      std::memcmp(state, evaluated_state_.data(), bytes) == 0) {
+      (bytes == 0 || std::memcmp(state, evaluated_state_.data(), bytes) == 0)) {
     return;
   }
   model_.EvaluateOutputs(run_);
   outputs_valid_ = true;
   evaluated_time_ = time;
-  std::memcpy(evaluated_state_.data(), state, bytes);
+  std::copy_n(state, evaluated_state_.size(), evaluated_state_.begin());
 }
 
 // Sample hits of a period below the time resolution round to the time they follow, and time

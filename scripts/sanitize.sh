@@ -13,6 +13,10 @@ export ASAN_OPTIONS="detect_leaks=1:detect_stack_use_after_return=1:strict_strin
 ASAN_OPTIONS+=":check_initialization_order=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppressions=0"
+# Mesa's llvmpipe renders on worker threads that it never joins; LeakSanitizer's check at exit,
+# which stops every thread, then crashed now and then ("Tracer caught signal 11") in a run that
+# drew figures. With no worker threads llvmpipe draws on the calling thread.
+export LP_NUM_THREADS=0
 
 bash scripts/sanitized-build.sh
 ctest --test-dir build-sanitize --output-on-failure -j2

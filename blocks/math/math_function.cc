@@ -110,6 +110,7 @@ void MathFunction::CalcOutput(int, const Context& context, VectorRef output) con
 }
 
 void MathFunction::CalcZeroCrossings(const Context& context, VectorRef functions) const {
+  if (!Switches(function_)) return;  // a smooth function declared no crossings
   if (v_ >= 0) {
     functions = context.input(u_) - context.input(v_);
   } else {
