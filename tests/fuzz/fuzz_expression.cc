@@ -1,7 +1,8 @@
 // libFuzzer target: the input is a parameter expression, or a list of them, as a diagram's
 // attribute would hold it, evaluated over a few defined names; it is also checked as a
 // parameter name. A blocksim::Error is the expected answer to a bad expression; anything else
-// is a finding, and so is a "successful" evaluation that is not finite.
+// is a finding, and so is a "successful" evaluation that is not finite, unless it is an
+// infinity the text asks for by name (lower="-inf").
 
 #include <cmath>
 #include <cstddef>
@@ -32,7 +33,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   blocksim::CheckParameterName(text);
   try {
     for (double value : blocksim::EvaluateVector(text, scope, {"fuzz"}, "expression")) {
-      if (!std::isfinite(value)) std::abort();
+      const bool asked_for = std::isinf(value) && text.find("inf") != std::string::npos;
+      if (!std::isfinite(value) && !asked_for) std::abort();
     }
   } catch (const blocksim::Error&) {
     // Rejected with a message: what a bad expression should get.

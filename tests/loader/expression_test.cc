@@ -44,6 +44,8 @@ TEST(ExpressionTest, ConstantsAreTheExactDoubles) {
 TEST(ExpressionTest, InfinityIsAConstantAndOverflowIsNamed) {
   EXPECT_EQ(Eval("inf"), std::numeric_limits<double>::infinity());
   EXPECT_EQ(Eval("-inf"), -std::numeric_limits<double>::infinity());
+  // Blanks around it, a carriage return among them (a fuzzing run's input), change nothing.
+  EXPECT_EQ(Eval("\r inf\t"), std::numeric_limits<double>::infinity());
   EXPECT_TRUE(test_support::FailsAt([] { Eval("1e400"); }, "f:1:1",
                                     {"x: the number '1e400' overflows: doubles end at 1.8e308"}));
   EXPECT_TRUE(test_support::FailsAt([] { Eval("-2.5e+309 * N"); }, "f:1:1",
