@@ -7,6 +7,7 @@
 
 #include "core/base/errors.h"
 #include "core/base/numbers.h"
+#include "core/run_limits.h"
 #include "core/sgn.h"
 #include "core/stepper.h"
 #include "core/time_grid.h"
@@ -65,11 +66,13 @@ Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
   }
   log_ = SignalLog(std::move(names));
   log_row_.resize(log_offsets_.size());
-  const double span = config_.stop - config_.start;
-  const double rows = config_.output_step > 0
-                          ? span / config_.output_step
-                          : (IsFixedStep(config_.solver) ? span / config_.step : 1024.0);
-  log_.Reserve(static_cast<size_t>(std::min(rows, 1e8)) + 16);
+  // The rows the run will log are reserved up front, so that logging allocates nothing during
+  // the run, up to about a million; a longer log grows as it goes, so that a run of 1e7 rows
+  // (--max-log-rows allows more) does not claim its memory before its first step.
+  constexpr double kReservedRows = 1 << 20;
+  const double planned_rows = PlannedRunSize(config_).log_rows;
+  const double rows = planned_rows > 0 ? planned_rows : 1024.0;
+  log_.Reserve(static_cast<size_t>(std::min(rows, kReservedRows)) + 16);
   CheckSamplePeriods();
   output_grid_ = TimeGrid(config_.start, config_.output_step > 0 ? config_.output_step : 1);
   stepper_ = MakeStepper(config_, RightHandSide{this, &Simulator::EvaluateRightHandSide});

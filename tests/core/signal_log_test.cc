@@ -12,10 +12,28 @@
 #include "core/base/atomic_file.h"
 #include "core/base/errors.h"
 #include "core/base/numbers.h"
+#include "core/simulator.h"
+#include "tests/core/decay_diagram.h"
 #include "tests/support/source_tree.h"
 
 namespace blocksim {
 namespace {
+
+// A run reserves its log's rows before it starts, so that logging allocates nothing while it runs,
+// but no more than about a million: 1e7 planned rows of a few signals would otherwise claim
+// hundreds of megabytes before the first step, and a run may be refused or stopped long before.
+TEST(SignalLog, ARunReservesItsRowsUpToAboutAMillion) {
+  const CompiledModel model = CompiledModel::Compile(testing::Decay());
+  SimulatorConfig config;
+  config.step = 1e-3;
+  config.output_step = 1e-3;
+  config.stop = 1;  // 1001 rows
+  EXPECT_GE(Simulator(model, config, {{"x.y", -1, "x"}}).log().times().capacity(), 1001u);
+  config.stop = 1e4;  // 1e7 + 1 rows
+  const size_t reserved = Simulator(model, config, {{"x.y", -1, "x"}}).log().times().capacity();
+  EXPECT_GE(reserved, size_t{1} << 20);
+  EXPECT_LT(reserved, size_t{2} << 20);
+}
 
 TEST(SignalLog, CsvHasHeaderAndRoundTripsEveryDouble) {
   const std::string path = ::testing::TempDir() + "/log.csv";
