@@ -59,12 +59,15 @@ CLI::Validator Positive(const std::string& what) {
 }
 const CLI::Validator kPositiveSeconds = Positive("number of seconds");
 const CLI::Validator kPositiveCount = Positive("number");
+const CLI::Validator kPositiveTolerance = Positive("tolerance");
 
 struct Commands {
   RunOptions run;
   std::vector<std::string> assignments;
   double stop = 0;
   double step = 0;
+  double rtol = 0;
+  double atol = 0;
   double timeout = 0;
   std::string solver;
   std::uint64_t seed = 0;
@@ -138,6 +141,12 @@ CLI::App* AddRun(CLI::App& app, Commands& c) {
   run->add_option("--step", c.step, "Replace the diagram's (first) step size [s]")
       ->type_name("H")
       ->check(kPositiveSeconds);
+  run->add_option("--rtol", c.rtol, "Replace the diagram's relative tolerance (adaptive solvers)")
+      ->type_name("R")
+      ->check(kPositiveTolerance);
+  run->add_option("--atol", c.atol, "Replace the diagram's absolute tolerance (adaptive solvers)")
+      ->type_name("A")
+      ->check(kPositiveTolerance);
   run->add_option("--seed", c.seed,
                   "Replace the run seed, which seeds the random blocks the diagram leaves unseeded")
       ->type_name("N")
@@ -319,6 +328,8 @@ void CollectRunSettings(const CLI::App& run, Commands& c) {
   if (run.count("--solver")) c.run.load.simulation.solver = c.solver;
   if (run.count("--stop")) c.run.load.simulation.stop = c.stop;
   if (run.count("--step")) c.run.load.simulation.step = c.step;
+  if (run.count("--rtol")) c.run.load.simulation.rtol = c.rtol;
+  if (run.count("--atol")) c.run.load.simulation.atol = c.atol;
   if (run.count("--seed")) c.run.load.seed = c.seed;
   if (run.count("--timeout")) c.run.timeout_seconds = c.timeout;
 }

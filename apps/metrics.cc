@@ -75,6 +75,8 @@ Json Overrides(const LoadOptions& options) {
   if (simulation.solver) overrides["solver"] = *simulation.solver;
   if (simulation.stop) overrides["stop"] = *simulation.stop;
   if (simulation.step) overrides["step"] = *simulation.step;
+  if (simulation.rtol) overrides["rtol"] = *simulation.rtol;
+  if (simulation.atol) overrides["atol"] = *simulation.atol;
   if (options.seed) overrides["seed"] = *options.seed;
   return overrides;
 }

@@ -5,7 +5,8 @@
 //   seed, seeds {"block.parameter": seed} of every seed parameter of a block,
 //   seeds_set_by_diagram {"block.parameter": the --set name that changes it} of the seeds the
 //         diagram sets (the others are derived from seed),
-//   overrides {set: {name: value}, solver, stop, step, seed} of the command line, as given,
+//   overrides {set: {name: value}, solver, stop, step, rtol, atol, seed} of the command line,
+//             as given,
 //   run      {solver, start, stop, step, [rtol, atol, max_step,] output_step, event_tolerance,
 //             end_time, steps, rejected_steps, events, derivative_evaluations, wall_seconds}
 //   indices  {name: final value} of every output declared a performance index, named as

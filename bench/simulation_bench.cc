@@ -2,6 +2,7 @@
 //  - the paper's Figure 4 run (two closed ADRC loops, 1e5 rk4 steps, its eleven signals logged
 //    every 1 ms), the engine's simulate phase against the same model as one fused loop
 //    (fused_figure4.h);
+//  - the same run with the adaptive dopri5 at two tolerances, against the rk4 run;
 //  - a harmonic oscillator integrated by the engine (two Integrator blocks and a Gain) and by
 //    Boost.Odeint on a hand-written right-hand side, with the same rk4 stepper and step count.
 // run_benchmarks.sh prints the ratios of medians.
@@ -24,19 +25,37 @@ using namespace blocksim;
 constexpr double kStop = 10.0;
 constexpr double kStep = 1e-4;
 
-void BM_PaperFigure4Run(benchmark::State& state) {
+// The simulate phase of the paper's Figure 4 run, its <simulation> settings replaced by
+// `overrides`.
+void RunPaperFigure4(benchmark::State& state, const SimulationOverrides& overrides) {
   const std::string path =
       std::string(BLOCKSIM_SOURCE_DIR) + "/diagrams/paper/fig4_disturbance.xml";
+  LoadOptions options;
+  options.simulation = overrides;
   for (auto _ : state) {
     state.PauseTiming();
-    LoadedFile file = LoadDiagram(path, StandardBlocks());
+    LoadedFile file = LoadDiagram(path, StandardBlocks(), options);
     CompiledModel model = CompileLoaded(std::move(file.diagram), file.loaded);
     Simulator simulator(model, file.loaded.config, file.loaded.logs);
     state.ResumeTiming();
     benchmark::DoNotOptimize(simulator.Run());
   }
 }
+
+void BM_PaperFigure4Run(benchmark::State& state) { RunPaperFigure4(state, {}); }
 BENCHMARK(BM_PaperFigure4Run)->Unit(benchmark::kMillisecond);
+
+// The same run with the adaptive dopri5, at the tolerances of tests/paper/adaptive_run_test.cc
+// (both ITAEs within 1e-3 of the rk4 run) and at Simulink's default rtol of 1e-3.
+void BM_PaperFigure4Dopri5(benchmark::State& state) {
+  RunPaperFigure4(state, {.solver = "dopri5", .rtol = 1e-5, .atol = 1e-7});
+}
+BENCHMARK(BM_PaperFigure4Dopri5)->Unit(benchmark::kMillisecond);
+
+void BM_PaperFigure4Dopri5Loose(benchmark::State& state) {
+  RunPaperFigure4(state, {.solver = "dopri5", .rtol = 1e-3, .atol = 1e-6});
+}
+BENCHMARK(BM_PaperFigure4Dopri5Loose)->Unit(benchmark::kMillisecond);
 
 // The baseline of BM_PaperFigure4Run: the same run as one hand-written loop.
 void BM_PaperFigure4Fused(benchmark::State& state) {

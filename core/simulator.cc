@@ -369,15 +369,40 @@ double Simulator::LocateCrossing(double from, double to) {
          !Crossed(located_function_)) {
     ++located_function_;
   }
-  // A function that switched at the step's start and is back across at once is sliding along
-  // its surface: with either mode it heads for the other side. A state reset at the start
-  // explains an immediate return (a bounce), so it does not count.
+  // A function that switched at the step's start and is back across at once may be sliding
+  // along its surface: it is when, with the mode of the side it is back on, it heads across
+  // again, so that with either mode it heads for the other side. (A switch to the wrong side, a
+  // rounding residue just past zero, comes back across and then stays: no slide.) A state
+  // reset at the start explains an immediate return (a bounce), so it does not count.
   if (after - from <= 2 * config_.event_tolerance && !reset_) {
     for (size_t i = 0; i < crossing_functions_.size(); ++i) {
-      if (may_slide_[i] && switched_[i] && Crossed(i)) sliding_[i] = 1;
+      if (may_slide_[i] && switched_[i] && Crossed(i)) sliding_[i] = HeadsBack(i, after);
     }
   }
   return after;
+}
+
+// With function i's mode set to the side it is on at (time, x_), does it head back across: is
+// its rate, over one Euler step of an event tolerance (as ProbeDirections), of the other sign?
+// The rate, not the value: just past its zero, a function's value says nothing of where it goes.
+// Leaves every mode as it was.
+bool Simulator::HeadsBack(size_t i, double time) {
+  std::vector<double>& modes = run_.modes();
+  const double held = modes[i];
+  const double side = Sgn(crossing_functions_[i]);
+  modes[i] = side;
+  outputs_valid_ = false;
+  Evaluate(time, x_);
+  model_.EvaluateZeroCrossings(run_, probe_functions_.data());
+  const double now = probe_functions_[i];
+  model_.EvaluateDerivatives(run_, probe_rate_.data());
+  const double delta = config_.event_tolerance;
+  for (size_t k = 0; k < x_.size(); ++k) probe_state_[k] = x_[k] + delta * probe_rate_[k];
+  Evaluate(time + delta, probe_state_);
+  model_.EvaluateZeroCrossings(run_, probe_functions_.data());
+  modes[i] = held;
+  outputs_valid_ = false;
+  return Sgn(probe_functions_[i] - now) == -side;
 }
 
 // Output-grid points strictly inside the step that ends at `time`, from the interpolant.

@@ -85,6 +85,7 @@ class Simulator {
   bool Crossed(size_t function) const;
   bool AnyCrossed() const;
   double LocateCrossing(double from, double to);
+  bool HeadsBack(size_t function, double time);
   void RecordGridPointsBefore(double time);
   void Record(double time);
   void CheckFinite();

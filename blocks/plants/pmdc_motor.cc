@@ -1,5 +1,10 @@
 #include "blocks/plants/pmdc_motor.h"
 
+#include <algorithm>
+#include <cmath>
+
+#include "core/sgn.h"
+
 namespace blocksim {
 namespace {
 
@@ -35,18 +40,35 @@ PmdcMotor::PmdcMotor(const PmdcMotorSettings& settings)
   DeclareOutput("x3", 1, "rad/s^2", Feedthrough::Of({voltage_, external_torque_}));
   DeclareContinuousState(Eigen::Vector2d(settings_.w0, settings_.i0), {"w", "i"});
   // Without friction nothing switches, and a crossing would only cost located events.
-  if (settings_.Fc > 0) DeclareZeroCrossings(1);
+  if (settings_.Fc > 0) DeclareZeroCrossings(kCrossings);
 }
 
-double PmdcMotor::LoadTorque(const Context& context) const {
-  const double friction = settings_.Fc > 0 ? settings_.Fc * context.mode(0) : 0.0;
-  return (context.input_value(external_torque_) + friction) / settings_.N;
+double PmdcMotor::HoldingFriction(const Context& context) const {
+  const PmdcMotorSettings& c = settings_;
+  const auto x = context.continuous_state();
+  return c.N * (c.Kt * x[1] - c.b * x[0]) - context.input_value(external_torque_);
+}
+
+bool PmdcMotor::Stuck(const Context& context) const {
+  return settings_.Fc > 0 && context.mode(kSpeed) == 0 && context.mode(kHoldMargin) >= 0;
 }
 
 double PmdcMotor::MotorAcceleration(const Context& context) const {
   const PmdcMotorSettings& c = settings_;
   const auto x = context.continuous_state();
-  return (c.Kt * x[1] - LoadTorque(context) - c.b * x[0]) / c.J;
+  const double external = context.input_value(external_torque_);
+  if (!(c.Fc > 0)) return (c.Kt * x[1] - external / c.N - c.b * x[0]) / c.J;
+  if (context.mode(kSpeed) != 0) {
+    // Moving: the friction opposes the motion.
+    return (c.Kt * x[1] - (external + c.Fc * context.mode(kSpeed)) / c.N - c.b * x[0]) / c.J;
+  }
+  // At w = 0, J w' = (H - F) / N with H the holding torque and F the friction. Stuck, F = H
+  // exactly, so w' is 0, not a rounding residue that would move w off zero and read as a
+  // crossing. Breaking away, F = Fc sgn(H): w' has the sign of H, never the other one by
+  // rounding when |H| has only just passed Fc.
+  if (Stuck(context)) return 0.0;
+  const double holding = HoldingFriction(context);
+  return Sgn(holding) * std::max(0.0, std::abs(holding) - c.Fc) / (c.N * c.J);
 }
 
 double PmdcMotor::CurrentRate(const Context& context) const {
@@ -69,8 +91,11 @@ void PmdcMotor::CalcOutput(int port, const Context& context, VectorRef output) c
   } else if (port == load_acceleration_) {
     output[0] = MotorAcceleration(context) / c.N;
   } else {  // x3
+    // While static friction holds the motor, w' = 0 at all times, so y'' = 0 as well.
     const double ddy =
-        (c.Kt * CurrentRate(context) - c.b * MotorAcceleration(context)) / (c.J * c.N);
+        Stuck(context)
+            ? 0.0
+            : (c.Kt * CurrentRate(context) - c.b * MotorAcceleration(context)) / (c.J * c.N);
     output[0] = ddy - c.b0 * context.input_value(voltage_);
   }
 }
@@ -81,7 +106,12 @@ void PmdcMotor::CalcDerivatives(const Context& context, VectorRef derivatives) c
 }
 
 void PmdcMotor::CalcZeroCrossings(const Context& context, VectorRef functions) const {
-  if (settings_.Fc > 0) functions[0] = context.continuous_state()[0];
+  if (!(settings_.Fc > 0)) return;
+  functions[kSpeed] = context.continuous_state()[0];
+  // The margin matters only while the motor is at w = 0; moving, it stays on its positive side,
+  // so that the torque swinging past Fc in motion costs no located events.
+  functions[kHoldMargin] =
+      context.mode(kSpeed) == 0 ? settings_.Fc - std::abs(HoldingFriction(context)) : settings_.Fc;
 }
 
 BlockType PmdcMotor::Describe() {
@@ -92,7 +122,9 @@ BlockType PmdcMotor::Describe() {
       Table(), BlockCategory::kPlants,
       "PMDC motor with gearbox, Coulomb friction and load torque (physical form)",
       "J w' = Kt i - T_L - b w,  L i' = -R i + v - Kb w   (38), (A.1)\n"
-      "T_L = (T_ext + Fc sgn(w)) / N   (40), sgn(w) from the zero crossing g = w\n"
+      "T_L = (T_ext + Fc sgn(w)) / N   (40), sgn(w) from the zero crossing g1 = w;\n"
+      "  at w = 0, Fc sgn(w) is the torque in [-Fc, Fc] that keeps w' = 0 (stuck) until\n"
+      "  g2 = Fc - |N (Kt i - b w) - T_ext| crosses zero (breakaway)\n"
       "y = w / N,  dw = w',  dy = w' / N\n"
       "x3 = y'' - b0 v,  y'' = (Kt i' - b w') / (J N)  (T_L' = 0 between events)",
       std::move(example));

@@ -10,12 +10,18 @@
 // w is the motor-side speed, y the load speed after the gearbox; T_ext and Fc act at the load
 // side and reach the motor divided by N.
 //
-// Friction. sgn(w) switches where the speed crosses zero, so it is a zero crossing, g = w, and
+// Friction. sgn(w) switches where the speed crosses zero, so it is a zero crossing, g1 = w, and
 // the friction term uses the crossing's mode (held over a major step) rather than the live sign
 // of w: the solver integrates a smooth right-hand side and the switch happens exactly at the
-// located crossing. With the mode at 0 (w exactly 0 and staying there, or sliding: see
-// docs/engine.md) the friction is 0, as sgn(0) = 0 in the paper; there is no stiction model.
-// With Fc = 0 the block declares no crossing.
+// located crossing. With that mode at 0 (w exactly 0 and staying there, or sliding along w = 0:
+// see docs/engine.md) the motor sticks: sgn(w) at w = 0 is the set [-1, 1] (Filippov's reading
+// of a discontinuous right-hand side, and what fixed-step runs converge to as the step shrinks),
+// so the friction is the torque in [-Fc, Fc] that keeps w' = 0 exactly. It holds while the
+// torque it must cancel, N (Kt i - b w) - T_ext, is at most Fc: a second zero crossing,
+// g2 = Fc - |N (Kt i - b w) - T_ext| (held at Fc while the motor moves), locates the breakaway,
+// after which the friction is Fc against the breaking torque until w leaves zero. A friction of
+// 0 at w = 0 would let the motor run free for every step it sticks, and adaptive runs would
+// drift from fixed-step ones. With Fc = 0 the block declares no crossing.
 //
 // Generalized disturbance. For a second-order ESO on y with input gain b0, the plant is
 // y'' = x3 + b0 v, and x3 is everything in y'' except b0 v (the paper's x3 = L(t), Section 3).
@@ -63,11 +69,18 @@ class PmdcMotor final : public Block {
   void CalcZeroCrossings(const Context& context, VectorRef functions) const override;
 
  private:
-  // T_L with the friction sign from the mode.
-  double LoadTorque(const Context& context) const;
+  // The load-side friction torque that would hold the motor still: N (Kt i - b w) - T_ext.
+  double HoldingFriction(const Context& context) const;
+  // Whether w's mode is 0 and static friction holds the motor (the margin's mode not negative).
+  bool Stuck(const Context& context) const;
   double MotorAcceleration(const Context& context) const;
   // i' = (-R i + v - Kb w) / L.
   double CurrentRate(const Context& context) const;
+
+  // The zero crossings: g1 = w and g2, the margin of static friction at w = 0.
+  static constexpr int kSpeed = 0;
+  static constexpr int kHoldMargin = 1;
+  static constexpr int kCrossings = 2;
 
   PmdcMotorSettings settings_;
   int voltage_;

@@ -26,6 +26,8 @@ void ApplySimulationOverrides(const SimulationOverrides& overrides, SimulatorCon
   if (overrides.solver) config.solver = *overrides.solver;
   if (overrides.stop) config.stop = *overrides.stop;
   if (overrides.step) config.step = *overrides.step;
+  if (overrides.rtol) config.rtol = *overrides.rtol;
+  if (overrides.atol) config.atol = *overrides.atol;
 }
 
 }  // namespace

@@ -70,11 +70,14 @@ struct LoadedFile {
   LoadedDiagram loaded;
 };
 
-// Settings that replace the diagram's <simulation> ones (--solver, --stop, --step).
+// Settings that replace the diagram's <simulation> ones (--solver, --stop, --step, --rtol,
+// --atol).
 struct SimulationOverrides {
-  std::optional<std::string> solver;
-  std::optional<double> stop;
-  std::optional<double> step;
+  std::optional<std::string> solver = {};
+  std::optional<double> stop = {};
+  std::optional<double> step = {};
+  std::optional<double> rtol = {};
+  std::optional<double> atol = {};
 };
 
 // Everything a user may replace in a diagram when loading it; applied inside the loader, so that

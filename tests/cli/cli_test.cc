@@ -72,6 +72,19 @@ TEST_F(CliErrorsTest, TimesThatAreNotPositiveNumbersSaySoShortly) {
   EXPECT_TRUE(FilesUnder(out_dir()).empty());
 }
 
+TEST_F(CliErrorsTest, TolerancesThatAreNotPositiveNumbersSaySoShortly) {
+  for (const char* option : {"--rtol", "--atol"}) {
+    for (const char* value : {"0", "abc", "-1e-6", "inf", "nan"}) {
+      const CliResult result = RunInto(DataFile("ramp_integral.xml"), {option, value});
+      EXPECT_EQ(result.code, kExitUsage) << option << " " << value;
+      EXPECT_TRUE(
+          Contains(result.err, std::string("expected a positive tolerance, got '") + value + "'"))
+          << result.err;
+    }
+  }
+  EXPECT_TRUE(FilesUnder(out_dir()).empty());
+}
+
 TEST_F(CliErrorsTest, AnUnknownCommandIsNamedWithTheCommandsThereAre) {
   const CliResult result = Cli({"simulate", DataFile("ramp_integral.xml")});
   EXPECT_EQ(result.code, kExitUsage);

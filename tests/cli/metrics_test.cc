@@ -90,6 +90,17 @@ TEST_F(MetricsTest, RecordsEveryOverrideAsGiven) {
   EXPECT_EQ(RunRamp()["overrides"], nlohmann::json::parse(R"({"set": {}})"));
 }
 
+// The tolerances given replace the diagram's: the run's settings show them.
+TEST_F(MetricsTest, ToleranceOverridesReachTheRun) {
+  const nlohmann::json metrics =
+      RunRamp({"--solver", "dopri5", "--rtol", "1e-3", "--atol", "1e-5"});
+  EXPECT_EQ(
+      metrics["overrides"],
+      nlohmann::json::parse(R"({"set": {}, "solver": "dopri5", "rtol": 1e-3, "atol": 1e-5})"));
+  EXPECT_EQ(metrics["run"]["rtol"], 1e-3);
+  EXPECT_EQ(metrics["run"]["atol"], 1e-5);
+}
+
 TEST_F(MetricsTest, TheContentHashIsThatOfTheFilesBytes) {
   char expected[32];
   std::snprintf(expected, sizeof expected, "fnv1a64:%016llx",

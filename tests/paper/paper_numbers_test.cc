@@ -55,7 +55,7 @@ TEST(PaperNumbers, LesoControlOvershootAfterTheLoadStepWithinFivePercent) {
 // by less than 0.1 %.
 TEST(PaperNumbers, ItaeHasConvergedInTheStepSize) {
   const auto& run = RunPaperDiagram("fig4_disturbance");
-  const auto halved = testing::RunPaperDiagramWithStep("fig4_disturbance", 5e-5);
+  const auto halved = testing::RunPaperDiagramWith("fig4_disturbance", {.step = 5e-5});
   for (const char* index : {"itae_nleso", "itae_leso"}) {
     EXPECT_LT(RelativeDifference(halved.indices.at(index), run.indices.at(index)), 1e-3) << index;
   }

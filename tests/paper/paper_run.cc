@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <limits>
-#include <optional>
 
 #include "blocks/standard_blocks.h"
 #include "core/loader/diagram_loader.h"
@@ -18,9 +17,10 @@ std::string DiagramPath(const std::string& name) {
   return test_support::SourceDir() + "/diagrams/" + folder + name + ".xml";
 }
 
-PaperRun Run(const std::string& name, std::optional<double> step = std::nullopt) {
-  LoadedFile file = LoadDiagram(DiagramPath(name), StandardBlocks());
-  if (step) file.loaded.config.step = *step;
+PaperRun Run(const std::string& name, const SimulationOverrides& overrides = {}) {
+  LoadOptions options;
+  options.simulation = overrides;
+  LoadedFile file = LoadDiagram(DiagramPath(name), StandardBlocks(), options);
   CompiledModel model = CompileLoaded(std::move(file.diagram), file.loaded);
   Simulator simulator(model, file.loaded.config, file.loaded.logs);
   simulator.Run();
@@ -78,6 +78,8 @@ const PaperRun& RunPaperDiagram(const std::string& name) {
   return it->second;
 }
 
-PaperRun RunPaperDiagramWithStep(const std::string& name, double step) { return Run(name, step); }
+PaperRun RunPaperDiagramWith(const std::string& name, const SimulationOverrides& overrides) {
+  return Run(name, overrides);
+}
 
 }  // namespace blocksim::testing

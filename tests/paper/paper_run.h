@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/loader/loaded_diagram.h"
 #include "core/signal_log.h"
 
 namespace blocksim::testing {
@@ -27,7 +28,7 @@ struct PaperRun {
 // Each diagram runs once per test binary; later calls return the same run.
 const PaperRun& RunPaperDiagram(const std::string& name);
 
-// A fresh run of the diagram with its step size replaced.
-PaperRun RunPaperDiagramWithStep(const std::string& name, double step);
+// A fresh run of the diagram with its <simulation> settings replaced (as --solver, --step, ...).
+PaperRun RunPaperDiagramWith(const std::string& name, const SimulationOverrides& overrides);
 
 }  // namespace blocksim::testing

@@ -53,29 +53,61 @@ TEST(PmdcMotor, HandWorkedDerivativesAndOutputs) {
 }
 
 // The friction sign comes from the mode, not from the live speed (w = 10 throughout):
-// mode -1: T_L = (3 - 1) / 2 = 1, w' = (0.4 - 1 - 1) / 2 = -0.8;
-// mode 0 (sgn(0) = 0): T_L = 1.5, w' = -1.05.
+// mode -1: T_L = (3 - 1) / 2 = 1, w' = (0.4 - 1 - 1) / 2 = -0.8.
 TEST(PmdcMotor, FrictionFollowsTheMode) {
   const PmdcMotor motor(MotorSettings(HandConstants(), 1));
   BlockHarness h(motor);
   EXPECT_NEAR(AtHandPoint(h, -1).Derivatives()[0], -0.8, 1e-14);
-  EXPECT_NEAR(AtHandPoint(h, 0).Derivatives()[0], -1.05, 1e-14);
   EXPECT_NEAR(AtHandPoint(h, 1).Derivatives()[0], -1.3, 1e-14);
   EXPECT_NEAR(AtHandPoint(h, -1).OutputValue("dw"), -0.8, 1e-14);
 }
 
+// Mode 0 of w is the motor at w = 0 with static friction. The torque the friction must cancel is
+// N (Kt i - b w) - T_ext = 2 (0.2 i) here (w = 0, T_ext = 0); the second zero crossing is the
+// margin Fc - |that torque|, and while its mode is not negative the friction holds the motor.
+TEST(PmdcMotor, StaticFrictionHoldsUntilItsMarginCrosses) {
+  const PmdcMotor motor(MotorSettings(HandConstants(), 1));
+  BlockHarness h(motor);
+  h.SetInput("v", 12.0).SetInput("T_ext", 0.0).SetContinuousState(Vec({0, 2}));
+  // i = 2: the friction cancels 0.8 N m, a margin of 0.2; w' = 0 exactly, and so are dw and y''
+  // (x3 = -b0 v = -0.1 * 12); i' = (-2 + 12) / 0.5 = 20 is unaffected.
+  h.SetModesFromZeroCrossings();
+  EXPECT_EQ(h.ZeroCrossings()[0], 0.0);
+  EXPECT_NEAR(h.ZeroCrossings()[1], 0.2, 1e-15);
+  EXPECT_EQ(h.Derivatives()[0], 0.0);
+  EXPECT_NEAR(h.Derivatives()[1], 20, 1e-14);
+  EXPECT_EQ(h.OutputValue("dw"), 0.0);
+  EXPECT_NEAR(h.OutputValue("x3"), -1.2, 1e-14);
+  // i = 5: 2 N m would be needed, a margin of -1. Past the located breakaway (margin mode -1)
+  // the friction gives its limit of 1 against the motion it resists: T_L = 1 / 2,
+  // w' = (0.2 * 5 - 0.5) / 2 = 0.25; reversed, i = -5: w' = -0.25.
+  h.SetContinuousState(Vec({0, 5}));
+  EXPECT_NEAR(h.ZeroCrossings()[1], -1, 1e-15);
+  h.SetMode(1, -1);
+  EXPECT_NEAR(h.Derivatives()[0], 0.25, 1e-14);
+  h.SetContinuousState(Vec({0, -5}));
+  EXPECT_NEAR(h.Derivatives()[0], -0.25, 1e-14);
+  // A load torque adds to what the friction must hold: T_ext = -1.5 with i = 2 needs 2.3
+  // (breaking away forwards: T_L = (-1.5 + 1) / 2 = -0.25, w' = (0.4 + 0.25) / 2 = 0.325);
+  // T_ext = 1.5 needs |0.8 - 1.5| = 0.7, a margin of 0.3.
+  h.SetContinuousState(Vec({0, 2})).SetInput("T_ext", -1.5);
+  EXPECT_NEAR(h.Derivatives()[0], 0.325, 1e-14);
+  h.SetInput("T_ext", 1.5);
+  EXPECT_NEAR(h.ZeroCrossings()[1], 0.3, 1e-15);
+  // Moving (w's mode +1), the margin stays at Fc: a torque past Fc in motion is no event.
+  h.SetMode(0, 1).SetContinuousState(Vec({3, 50}));
+  EXPECT_EQ(h.ZeroCrossings()[1], 1.0);
+}
+
 TEST(PmdcMotor, ZeroCrossingIsTheSpeed) {
   const PmdcMotor motor(MotorSettings(HandConstants(), 1));
-  ASSERT_EQ(motor.num_zero_crossings(), 1);
+  ASSERT_EQ(motor.num_zero_crossings(), 2);
   BlockHarness h(motor);
   h.SetContinuousState(Vec({-4, 1}));
   EXPECT_EQ(h.ZeroCrossings()[0], -4);
-  // w = -4 < 0 gives mode -1: T_L = (0 - 1) / 2 = -0.5, w' = (0.2 + 0.5 + 0.4) / 2 = 0.55;
-  // with mode 0 the friction is gone: w' = (0.2 + 0.4) / 2 = 0.3.
+  // w = -4 < 0 gives mode -1: T_L = (0 - 1) / 2 = -0.5, w' = (0.2 + 0.5 + 0.4) / 2 = 0.55.
   h.SetModesFromZeroCrossings();
   EXPECT_NEAR(h.Derivatives()[0], 0.55, 1e-14);
-  h.SetMode(0, 0);
-  EXPECT_NEAR(h.Derivatives()[0], 0.3, 1e-14);
 }
 
 // With b0 = 0.05 instead of the motor's 0.1: x3 = 0.9325 - 0.05 * 12 = 0.3325. b0 = 0 is a

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <memory>
 #include <numbers>
+#include <string>
+#include <vector>
 
 #include "blocks/adrc/fhan_td.h"
 #include "blocks/adrc/leso.h"
@@ -17,6 +19,7 @@
 #include "blocks/plants/pmdc_motor_brunovsky.h"
 #include "core/compiled_model.h"
 #include "core/simulator.h"
+#include "core/step_profile.h"
 #include "tests/blocks/adrc/simulation_test_blocks.h"
 #include "tests/blocks/adrc/test_motors.h"
 
@@ -160,6 +163,79 @@ TEST(PmdcMotorSimulation, EnergyBalanceHolds) {
   };
   const double bound = 2 * (Fc / c.N) * h * h * max_dw * static_cast<double>(stats.events + 1);
   EXPECT_NEAR(log.value(last, 3), energy(last) - energy(0), bound);
+}
+
+// The paper's motor at rest under a constant voltage v, no load, Fc = 1 N m. While static
+// friction holds it, w = 0 and L i' = v - R i, so i(t) = (v / R)(1 - e^(-R t / L)); the
+// friction holds while the torque it must cancel, N Kt i (load side), is at most Fc, i.e. up to
+// i = Fc / (N Kt) = 0.28054 A. Each solver, logging every 1e-3 s, must keep w exactly 0 while
+// it holds and let the motor go at the analytic breakaway time.
+struct StictionRun {
+  std::vector<double> times;
+  std::vector<double> speeds;
+  std::vector<double> events;  // located event times
+};
+
+StictionRun RunMotorFromRest(const std::string& solver, double v, double stop) {
+  Diagram d("stiction");
+  d.Add("v", std::make_unique<FunctionSource>([v](double) { return v; }, "V"));
+  d.Add("load", std::make_unique<FunctionSource>([](double) { return 0.0; }, "N*m"));
+  d.Add<PmdcMotor>("motor", MotorSettings(PaperMotor(), 1.0));
+  d.Connect("v.y", "motor.v");
+  d.Connect("load.y", "motor.T_ext");
+  CompiledModel model = CompiledModel::Compile(std::move(d));
+  SimulatorConfig config = Rk4(stop, 1e-3);
+  config.solver = solver;
+  config.output_step = 1e-3;
+  Simulator simulator(model, config, {{"motor.w", 0, "w"}});
+  simulator.EnableStepProfile(true);
+  simulator.Run();
+  StictionRun run{simulator.log().times(), simulator.log().Column(0), {}};
+  for (const ProfiledEvent& event : simulator.step_profile()->events) {
+    run.events.push_back(event.time);
+  }
+  return run;
+}
+
+const char* const kEverySolver[] = {"euler", "rk4", "dopri5", "cash_karp54", "rosenbrock4"};
+
+// v = 0.04 V: i tends to v / R = 0.2569 A < 0.28054 A, so the motor never moves.
+TEST(PmdcMotorSimulation, StaticFrictionHoldsTheMotorExactlyStill) {
+  for (const char* solver : kEverySolver) {
+    const StictionRun run = RunMotorFromRest(solver, 0.04, 10);
+    ASSERT_FALSE(run.speeds.empty()) << solver;
+    EXPECT_EQ(*std::max_element(run.speeds.begin(), run.speeds.end()), 0.0) << solver;
+    EXPECT_EQ(*std::min_element(run.speeds.begin(), run.speeds.end()), 0.0) << solver;
+    EXPECT_TRUE(run.events.empty()) << solver;
+  }
+}
+
+// v = 0.1 V: i reaches 0.28054 A at t_b = -(L / R) ln(1 - R Fc / (N Kt v)) = 3.0235 s; w is 0
+// before it and positive after it. Solvers with stages inside a step see the motor break away
+// there and locate it as the run's first event; euler's one stage sees it only at the next
+// step's start, where the mode changes by the exact-zero rule (docs/engine.md), one step late.
+TEST(PmdcMotorSimulation, MotorBreaksAwayAtTheAnalyticTime) {
+  const PmdcConstants c = PaperMotor();
+  const double v = 0.1;
+  const double breakaway = -(c.L / c.R) * std::log(1 - c.R * 1.0 / (c.N * c.Kt * v));
+  ASSERT_NEAR(breakaway, 3.0235, 1e-4);
+  for (const char* solver : kEverySolver) {
+    const bool euler = std::string(solver) == "euler";
+    const StictionRun run = RunMotorFromRest(solver, v, 4);
+    if (!euler) {
+      ASSERT_FALSE(run.events.empty()) << solver;
+      EXPECT_NEAR(run.events.front(), breakaway, 1e-6) << solver;
+    }
+    // Euler's late step is 1e-3 s, and its current is off by O(h) relative.
+    const double tolerance = euler ? 3e-3 : 1e-6;
+    for (size_t row = 0; row < run.times.size(); ++row) {
+      if (run.times[row] < breakaway - tolerance) {
+        EXPECT_EQ(run.speeds[row], 0.0) << solver << " t = " << run.times[row];
+      } else if (run.times[row] > breakaway + tolerance) {
+        EXPECT_GT(run.speeds[row], 0.0) << solver << " t = " << run.times[row];
+      }
+    }
+  }
 }
 
 // Appendix A: with smooth T_ext = 0.5 sin(2t) and no friction, the Brunovsky form driven by
