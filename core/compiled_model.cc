@@ -128,12 +128,23 @@ std::string CompiledModel::DescribeSignal(int offset) const {
   return "signal " + std::to_string(offset);
 }
 
-void CompiledModel::EvaluateOutputs(RunState& state) const {
+namespace {
+
+template <class Steps>
+void EvaluateSteps(const Steps& steps, RunState& state) {
   double* signals = state.signal_data();
-  for (const OutputStep& step : order_) {
+  for (const auto& step : steps) {
     state.block(step.leaf).CalcOutput(step.port, state.context(step.leaf),
                                       VectorRef(signals + step.offset, step.width));
   }
+}
+
+}  // namespace
+
+void CompiledModel::EvaluateOutputs(RunState& state) const { EvaluateSteps(order_, state); }
+
+void CompiledModel::EvaluateUnreadOutputs(RunState& state) const {
+  EvaluateSteps(unread_order_, state);
 }
 
 void CompiledModel::EvaluateDerivatives(RunState& state, double* derivatives) const {
@@ -181,9 +192,11 @@ bool CompiledModel::UpdateDiscreteStates(RunState& state) const {
 
 int CompiledModel::FirstNonFiniteOutput(const RunState& state) const {
   const std::vector<double>& signals = state.signals();
-  for (const OutputStep& step : order_) {
-    for (int k = step.offset; k < step.offset + step.width; ++k) {
-      if (!std::isfinite(signals[k])) return k;
+  for (const std::vector<OutputStep>* steps : {&order_, &unread_order_}) {
+    for (const OutputStep& step : *steps) {
+      for (int k = step.offset; k < step.offset + step.width; ++k) {
+        if (!std::isfinite(signals[k])) return k;
+      }
     }
   }
   return -1;

@@ -79,16 +79,20 @@ class CompiledModel {
   std::string DescribeSignal(int offset) const;
 
   // --- Evaluation of a run, at state.buffers().time and .continuous; none allocates. ---
-  // Every output port, in execution order.
+  // Every output port that an input reads, in execution order: what the blocks' derivatives,
+  // updates and crossing functions see. The ports nothing reads (logged signals, performance
+  // indices, ports left open) keep their last values until EvaluateUnreadOutputs.
   void EvaluateOutputs(RunState& state) const;
+  // The output ports no input reads. Requires EvaluateOutputs() at the same point.
+  void EvaluateUnreadOutputs(RunState& state) const;
   // Requires EvaluateOutputs() at the same point.
   void EvaluateDerivatives(RunState& state, double* derivatives) const;
   void EvaluateZeroCrossings(RunState& state, double* functions) const;
   // Updates the discrete state of the blocks with a sample hit at the state's time. Requires
   // EvaluateOutputs() at the same point. Returns whether any block was updated.
   bool UpdateDiscreteStates(RunState& state) const;
-  // The offset of the first non-finite signal in execution order, or -1: the output that made
-  // a NaN or an infinity from finite inputs.
+  // The offset of the first non-finite signal in execution order (the read ports, then the
+  // unread ones), or -1: the output that made a NaN or an infinity from finite inputs.
   int FirstNonFiniteOutput(const RunState& state) const;
   // The leaves that declare a reset map (Block::CalcStateReset).
   const std::vector<int>& reset_leaves() const { return reset_leaves_; }
@@ -125,7 +129,8 @@ class CompiledModel {
 
   std::string name_;
   std::vector<Leaf> leaves_;
-  std::vector<OutputStep> order_;
+  std::vector<OutputStep> order_;         // the ports an input reads
+  std::vector<OutputStep> unread_order_;  // the others
   std::vector<int> stateful_leaves_;
   std::vector<int> sampled_leaves_;
   std::vector<int> crossing_leaves_;

@@ -18,10 +18,12 @@ class ModelCompiler {
     TakeLeaves(flat);
     LayOutSignals(connections.sources);
     LayOutStates();
+    const std::vector<std::vector<char>> read = ReadPorts(connections.sources);
     for (const LeafOutput& output : order) {
       const CompiledModel::Leaf& leaf = model_.leaves_[output.leaf];
-      model_.order_.push_back({output.leaf, output.port, leaf.output_offset[output.port],
-                               leaf.block->output_port(output.port).width});
+      (read[output.leaf][output.port] ? model_.order_ : model_.unread_order_)
+          .push_back({output.leaf, output.port, leaf.output_offset[output.port],
+                      leaf.block->output_port(output.port).width});
     }
     for (const auto& [name, output] : connections.outports) {
       model_.aliases_.emplace_back(name, model_.SlotOf(output.leaf, output.port));
@@ -30,6 +32,18 @@ class ModelCompiler {
   }
 
  private:
+  // Per leaf and output port: whether an input reads it.
+  std::vector<std::vector<char>> ReadPorts(const std::vector<std::vector<LeafOutput>>& sources) {
+    std::vector<std::vector<char>> read;
+    for (const CompiledModel::Leaf& leaf : model_.leaves_) {
+      read.emplace_back(leaf.block->num_outputs(), 0);
+    }
+    for (const std::vector<LeafOutput>& inputs : sources) {
+      for (const LeafOutput& source : inputs) read[source.leaf][source.port] = 1;
+    }
+    return read;
+  }
+
   void TakeLeaves(const FlatDiagram& flat) {
     for (const FlatLeaf& leaf : flat.leaves) {
       model_.leaves_.push_back({leaf.name,

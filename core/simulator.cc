@@ -418,14 +418,16 @@ void Simulator::RecordGridPointsBefore(double time) {
   }
 }
 
+// The ports nothing reads are computed here only, at the rows they are logged at.
 void Simulator::Record(double time) {
+  model_.EvaluateUnreadOutputs(run_);
+  CheckFiniteSignals(time);
   const std::vector<double>& signals = run_.signals();
   for (size_t k = 0; k < log_offsets_.size(); ++k) log_row_[k] = signals[log_offsets_[k]];
   log_.Append(time, log_row_.data());
 }
 
 void Simulator::CheckFinite() {
-  const std::vector<double>& signals = run_.signals();
   for (size_t i = 0; i < x_.size(); ++i) {
     if (std::isfinite(x_[i])) continue;
     std::string message = model_.DescribeContinuousState(static_cast<int>(i)) + " is " +
@@ -437,13 +439,18 @@ void Simulator::CheckFinite() {
     }
     throw SimulationError(message, time_);
   }
-  if (const int signal = model_.FirstNonFiniteOutput(run_); signal >= 0) {
-    throw SimulationError(model_.DescribeSignal(signal) + " is " + FormatNumber(signals[signal]) +
-                              " at t = " + FormatNumber(time_),
-                          time_);
-  }
+  CheckFiniteSignals(time_);
   // A trial point the solver threw away does not count.
   non_finite_signal_ = -1;
+}
+
+void Simulator::CheckFiniteSignals(double time) const {
+  if (const int signal = model_.FirstNonFiniteOutput(run_); signal >= 0) {
+    throw SimulationError(model_.DescribeSignal(signal) + " is " +
+                              FormatNumber(run_.signals()[signal]) +
+                              " at t = " + FormatNumber(time),
+                          time);
+  }
 }
 
 void Simulator::ReportUnderflow(double time, double step) {

@@ -89,6 +89,7 @@ class Simulator {
   void RecordGridPointsBefore(double time);
   void Record(double time);
   void CheckFinite();
+  void CheckFiniteSignals(double time) const;
   [[noreturn]] void ReportUnderflow(double time, double step);
   [[noreturn]] void ReportStalledTime(double time, double limit);
   int LimitingState();
