@@ -20,7 +20,7 @@ print(f"engine / hand-written (median, same run): {engine / baseline:.2f}")
 figure4, fused = runs["BM_PaperFigure4Run"], runs["BM_PaperFigure4Fused"]
 print(f"paper Figure 4 run (median): {figure4:.1f} ms, fused by hand {fused:.1f} ms; "
       f"blocksim / fused: {figure4 / fused:.2f}")
-for name, what in (("BM_PaperFigure4Dopri5", "rtol 1e-5, atol 1e-7"),
+for name, what in (("BM_PaperFigure4Dopri5", "rtol 1e-5, atol 1e-6"),
                    ("BM_PaperFigure4Dopri5Loose", "rtol 1e-3, atol 1e-6")):
     print(f"paper Figure 4 with dopri5 ({what}, median): {runs[name]:.1f} ms; "
           f"dopri5 / rk4: {runs[name] / figure4:.2f}")

@@ -48,7 +48,7 @@ BENCHMARK(BM_PaperFigure4Run)->Unit(benchmark::kMillisecond);
 // The same run with the adaptive dopri5, at the tolerances of tests/paper/adaptive_run_test.cc
 // (both ITAEs within 1e-3 of the rk4 run) and at Simulink's default rtol of 1e-3.
 void BM_PaperFigure4Dopri5(benchmark::State& state) {
-  RunPaperFigure4(state, {.solver = "dopri5", .rtol = 1e-5, .atol = 1e-7});
+  RunPaperFigure4(state, {.solver = "dopri5", .rtol = 1e-5, .atol = 1e-6});
 }
 BENCHMARK(BM_PaperFigure4Dopri5)->Unit(benchmark::kMillisecond);
 

@@ -349,18 +349,46 @@ bool Simulator::AnyCrossed() const {
   return false;
 }
 
-// Bisection on the step's interpolant for the earliest time at which a function has crossed;
-// returns the right end of a bracket no wider than event_tolerance.
-double Simulator::LocateCrossing(double from, double to) {
-  double before = from, after = to;
+// Whether a function has crossed at `time` inside the step, on the cheap interpolant or on the
+// method's own state there.
+bool Simulator::CrossedAt(double time, bool interpolated) {
+  if (interpolated) {
+    stepper_->InterpolatedStateAt(time, scratch_);
+  } else {
+    stepper_->StateAt(time, scratch_);
+  }
+  Evaluate(time, scratch_);
+  model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
+  return AnyCrossed();
+}
+
+// Narrows [before, after], no function crossed at `before` and one at `after`, by bisection to
+// no wider than event_tolerance.
+void Simulator::Bisect(double& before, double& after, bool interpolated) {
   while (after - before > config_.event_tolerance) {
     const double middle = 0.5 * (before + after);
     if (middle <= before || middle >= after) break;  // the bracket is down to adjacent doubles
-    stepper_->StateAt(middle, scratch_);
-    Evaluate(middle, scratch_);
-    model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
-    (AnyCrossed() ? after : before) = middle;
+    (CrossedAt(middle, interpolated) ? after : before) = middle;
   }
+}
+
+// The earliest time at which a function has crossed, as the right end of a bracket no wider
+// than event_tolerance: bisection on the step's cheap interpolant
+// (Stepper::InterpolatedStateAt), then the bracket's ends checked on the method's own states;
+// where the two disagree, bisection on the method's states from there.
+double Simulator::LocateCrossing(double from, double to) {
+  double before = from, after = to;
+  Bisect(before, after, true);
+  if (before > from && CrossedAt(before, false)) {
+    after = before;
+    before = from;
+    Bisect(before, after, false);
+  } else if (after < to && !CrossedAt(after, false)) {
+    before = after;
+    after = to;
+    Bisect(before, after, false);
+  }
+  // The step is cut at the bracket's right end with the method's own state there.
   stepper_->StateAt(after, x_);
   Evaluate(after, x_);
   model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
@@ -540,7 +568,9 @@ RunStats Simulator::Run() {
       Record(time_);
       ++next_output_;
     }
-    if (progress_ && time_ >= next_progress) {
+    // Also every kProgressSteps steps, so that a run crawling through tiny steps still reaches
+    // the callback (where a timeout or an interrupt stops it).
+    if (progress_ && (time_ >= next_progress || stats_.steps % kProgressSteps == 0)) {
       progress_(time_);
       next_progress = time_ + progress_interval;
     }

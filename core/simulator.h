@@ -55,7 +55,9 @@ class Simulator {
   // The last run's profile, or nullptr when profiling is off.
   const StepProfile* step_profile() const { return profile_ ? &*profile_ : nullptr; }
 
-  // Called with the simulated time about every 1 % of the run, for progress displays.
+  // Called with the simulated time about every 1 % of the run, for progress displays, and at
+  // least every kProgressSteps major steps, so that a caller can stop a run that crawls.
+  static constexpr long kProgressSteps = 4096;
   void SetProgressCallback(std::function<void(double time)> callback);
 
   // Runs from the initial state at config.start to config.stop exactly: initial outputs,
@@ -84,6 +86,8 @@ class Simulator {
   bool ResetStates(double time);
   bool Crossed(size_t function) const;
   bool AnyCrossed() const;
+  bool CrossedAt(double time, bool interpolated);
+  void Bisect(double& before, double& after, bool interpolated);
   double LocateCrossing(double from, double to);
   bool HeadsBack(size_t function, double time);
   void RecordGridPointsBefore(double time);

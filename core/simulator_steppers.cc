@@ -22,7 +22,9 @@ namespace odeint = boost::numeric::odeint;
 using State = std::vector<double>;
 
 // Steppers without an interpolant: the state inside the last step is a fresh sub-step of the
-// plain method from the step's start, as accurate as a step of that size.
+// plain method from the step's start, as accurate as a step of that size. A search inside the
+// step may instead use a cubic Hermite through the step's ends (`hermite`): two derivative
+// evaluations per step searched, against a whole sub-step for each point.
 template <class PlainStepper>
 class SubSteppingStepper : public Stepper {
  public:
@@ -30,6 +32,9 @@ class SubSteppingStepper : public Stepper {
     t1_ = time;
     x1_ = state;
     x0_ = state;
+    rate0_ = state;
+    rate1_ = state;
+    rates_known_ = false;
     plain_.adjust_size(state);
   }
 
@@ -39,26 +44,52 @@ class SubSteppingStepper : public Stepper {
     plain_.do_step(system_, x0_, t0_, state, time - t0_);
   }
 
+  void InterpolatedStateAt(double time, State& state) override {
+    if (!hermite_) return StateAt(time, state);
+    if (!rates_known_) {
+      system_(x0_, rate0_, t0_);
+      system_(x1_, rate1_, t1_);
+      rates_known_ = true;
+    }
+    // The cubic Hermite basis on s = (time - t0) / h.
+    const double h = t1_ - t0_;
+    const double s = (time - t0_) / h;
+    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
+    const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+    state.resize(x0_.size());
+    for (size_t i = 0; i < x0_.size(); ++i) {
+      state[i] = h00 * x0_[i] + h10 * h * rate0_[i] + h01 * x1_[i] + h11 * h * rate1_[i];
+    }
+  }
+
  protected:
-  explicit SubSteppingStepper(RightHandSide system) : system_(system) {}
+  SubSteppingStepper(RightHandSide system, bool hermite) : system_(system), hermite_(hermite) {}
 
   // The next step starts where the last one ended.
   void BeginStep() {
     t0_ = t1_;
     x0_ = x1_;
+    rates_known_ = false;
   }
 
   RightHandSide system_;
   PlainStepper plain_;
   double t0_ = 0, t1_ = 0;
   State x0_, x1_;
+
+ private:
+  bool hermite_;
+  State rate0_, rate1_;  // x' at the step's ends, for the Hermite
+  bool rates_known_ = false;
 };
 
 template <class PlainStepper>
 class FixedStepper final : public SubSteppingStepper<PlainStepper> {
  public:
-  FixedStepper(RightHandSide system, double start, double step)
-      : SubSteppingStepper<PlainStepper>(system), grid_(start, step) {}
+  // Euler's own sub-step is already linear in time (one derivative, at the step's start) and as
+  // cheap as a Hermite; rk4 searches on the Hermite.
+  FixedStepper(RightHandSide system, double start, double step, bool hermite)
+      : SubSteppingStepper<PlainStepper>(system, hermite), grid_(start, step) {}
 
   double Step(double limit) override {
     this->BeginStep();
@@ -172,7 +203,7 @@ using CashKarp54 = odeint::runge_kutta_cash_karp54<State>;
 class CashKarpStepper final : public SubSteppingStepper<CashKarp54> {
  public:
   CashKarpStepper(RightHandSide system, const SimulatorConfig& config)
-      : SubSteppingStepper(system),
+      : SubSteppingStepper(system, true),
         config_(config),
         controlled_({config.atol, config.rtol}, {config.max_step, &rejected_steps_}),
         next_step_(config.step) {}
@@ -219,11 +250,12 @@ double MinimumStep(double time) { return TimeResolution(time, time); }
 
 std::unique_ptr<Stepper> MakeStepper(const SimulatorConfig& config, RightHandSide system) {
   if (config.solver == "euler") {
-    return std::make_unique<FixedStepper<odeint::euler<State>>>(system, config.start, config.step);
+    return std::make_unique<FixedStepper<odeint::euler<State>>>(system, config.start, config.step,
+                                                                false);
   }
   if (config.solver == "rk4") {
     return std::make_unique<FixedStepper<odeint::runge_kutta4<State>>>(system, config.start,
-                                                                       config.step);
+                                                                       config.step, true);
   }
   if (config.solver == "dopri5") return std::make_unique<Dopri5Stepper>(system, config);
   if (config.solver == "cash_karp54") return std::make_unique<CashKarpStepper>(system, config);

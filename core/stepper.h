@@ -48,6 +48,12 @@ class Stepper {
   // The state at `time` inside the last step, from the stepper's interpolant (dense output) or
   // a fresh sub-step from the step's start (fixed and controlled steppers).
   virtual void StateAt(double time, std::vector<double>& state) = 0;
+  // A cheaper estimate of the same, for searching the step for a crossing: the dense output
+  // where there is one, else a cubic Hermite through the step's ends and their derivatives.
+  // The default is StateAt.
+  virtual void InterpolatedStateAt(double time, std::vector<double>& state) {
+    StateAt(time, state);
+  }
 
   // For a step profile: the solver's error estimate of the last step, element by element, scaled
   // as its error control scales it (step_profile.h); false for a solver without one. Takes the

@@ -4,6 +4,7 @@ blocksim_test(NAME engine_tests
     events_test.cc
     exact_switching_test.cc
     parameters_test.cc
+    progress_test.cc
     rejected_steps_test.cc
     run_state_test.cc
     sample_hits_test.cc
@@ -11,6 +12,7 @@ blocksim_test(NAME engine_tests
     simulation_errors_test.cc
     solver_accuracy_test.cc
     state_reset_test.cc
+    unread_outputs_test.cc
     step_profile_test.cc
     time_grid_test.cc
   DEPS blocksim_test_support blocksim::loader blocksim::blocks Threads::Threads)

@@ -76,6 +76,20 @@ TEST(ZeroCrossings, FixedStepRunsLocateThemToo) {
   EXPECT_NEAR(switches[1], 3 * std::sqrt(2.0), 1e-9);
 }
 
+// The search for a crossing runs on the step's cubic Hermite: two derivative evaluations for the
+// step's end rates, then one rk4 sub-step (4) at each end of the bracket to check it on the
+// method's own states, and one (4) to cut the step there: 14 in all. A bisection on rk4
+// sub-steps took 4 for each of its ~30 halvings (0.01 s down to 1e-12). The exact-zero probe at
+// the new mode costs none of the counted evaluations.
+TEST(ZeroCrossings, TheSearchCostsAFewEvaluationsPerEvent) {
+  auto config = Adaptive(5.0);
+  config.solver = "rk4";
+  config.step = 0.01;
+  const auto result = RunDiagram(RelayOscillator(), config, {{"relay.y", -1, "relay"}});
+  ASSERT_EQ(result.stats.events, 2);
+  EXPECT_LE(result.stats.derivative_evaluations, 4 * result.stats.steps + 2 * 14);
+}
+
 TEST(ZeroCrossings, AdaptiveStepsThroughARelayStayBounded) {
   // Between switches the solution is a parabola, which dopri5 integrates exactly: its steps grow
   // to the run's length unless something holds them back. Each switch restarts the stepper from

@@ -1,5 +1,5 @@
 // The paper's Figure 4 loop with the adaptive dopri5 against the committed rk4 run (h = 1e-4):
-// both ITAEs within 1e-3 relative, at rtol 1e-5 and atol 1e-7 (docs/performance.md gives the
+// both ITAEs within 1e-3 relative, at rtol 1e-5 and atol 1e-6 (docs/performance.md gives the
 // time ratio and the other tolerances measured).
 
 #include <gtest/gtest.h>
@@ -18,7 +18,7 @@ double RelativeDifference(double a, double b) { return std::abs(a - b) / std::ab
 
 const testing::PaperRun& AdaptiveRun() {
   static const testing::PaperRun run =
-      RunPaperDiagramWith("fig4_disturbance", {.solver = "dopri5", .rtol = 1e-5, .atol = 1e-7});
+      RunPaperDiagramWith("fig4_disturbance", {.solver = "dopri5", .rtol = 1e-5, .atol = 1e-6});
   return run;
 }
 
