@@ -19,4 +19,9 @@ export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppres
 export LP_NUM_THREADS=0
 
 bash scripts/sanitized-build.sh
-ctest --test-dir build-sanitize --output-on-failure -j2
+# A test that fails is run once more: LeakSanitizer's own tracer now and then crashes at a
+# process's exit ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error")
+# after the test itself passed, seen once in a clean CI run (RunTest.QuietPrintsNothing, which
+# passed six times of six alone). A real finding of a sanitizer is deterministic and fails both
+# runs.
+ctest --test-dir build-sanitize --output-on-failure -j2 --repeat until-pass:2
