@@ -17,11 +17,14 @@ export LSAN_OPTIONS="suppressions=$root/tests/sanitizers/lsan.supp:print_suppres
 # which stops every thread, then crashed now and then ("Tracer caught signal 11") in a run that
 # drew figures. With no worker threads llvmpipe draws on the calling thread.
 export LP_NUM_THREADS=0
+# Nor a shader disk cache: Mesa writes it from a thread of its own, which may still be busy when a
+# process that drew one figure exits, and LeakSanitizer's tracer crashed on such a process in a
+# clean CI run (RunTest.QuietPrintsNothing, twice, while it passed on a machine whose cache was
+# already full).
+export MESA_SHADER_CACHE_DISABLE=true
 
 bash scripts/sanitized-build.sh
-# A test that fails is run once more: LeakSanitizer's own tracer now and then crashes at a
-# process's exit ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error")
-# after the test itself passed, seen once in a clean CI run (RunTest.QuietPrintsNothing, which
-# passed six times of six alone). A real finding of a sanitizer is deterministic and fails both
-# runs.
+# A test that fails is run once more: LeakSanitizer's own tracer can crash at a process's exit
+# ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error") after the test
+# itself passed. A real finding of a sanitizer is deterministic and fails both runs.
 ctest --test-dir build-sanitize --output-on-failure -j2 --repeat until-pass:2
