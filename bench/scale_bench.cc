@@ -94,7 +94,13 @@ void BM_PaperLoops(benchmark::State& state) {
       loops, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["events"] = static_cast<double>(events);
 }
-BENCHMARK(BM_PaperLoops)->Arg(1)->Arg(4)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PaperLoops)
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(16)
+    ->Arg(100)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 

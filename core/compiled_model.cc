@@ -141,14 +141,17 @@ void EvaluateSteps(const Steps& steps, RunState& state) {
 
 }  // namespace
 
-void CompiledModel::EvaluateOutputs(RunState& state) const { EvaluateSteps(order_, state); }
+void CompiledModel::EvaluateOutputs(RunState& state, const Scope& scope) const {
+  EvaluateSteps(scope.order, state);
+}
 
 void CompiledModel::EvaluateUnreadOutputs(RunState& state) const {
   EvaluateSteps(unread_order_, state);
 }
 
-void CompiledModel::EvaluateDerivatives(RunState& state, double* derivatives) const {
-  for (int index : stateful_leaves_) {
+void CompiledModel::EvaluateDerivatives(RunState& state, const Scope& scope,
+                                        double* derivatives) const {
+  for (int index : scope.stateful_leaves) {
     const BlockSlots& slots = leaves_[index].slots;
     state.block(index).CalcDerivatives(
         state.context(index),
@@ -156,8 +159,9 @@ void CompiledModel::EvaluateDerivatives(RunState& state, double* derivatives) co
   }
 }
 
-void CompiledModel::EvaluateZeroCrossings(RunState& state, double* functions) const {
-  for (int index : crossing_leaves_) {
+void CompiledModel::EvaluateZeroCrossings(RunState& state, const Scope& scope,
+                                          double* functions) const {
+  for (int index : scope.crossing_leaves) {
     const Block& block = state.block(index);
     block.CalcZeroCrossings(
         state.context(index),
@@ -192,7 +196,7 @@ bool CompiledModel::UpdateDiscreteStates(RunState& state) const {
 
 int CompiledModel::FirstNonFiniteOutput(const RunState& state) const {
   const std::vector<double>& signals = state.signals();
-  for (const std::vector<OutputStep>* steps : {&order_, &unread_order_}) {
+  for (const std::vector<OutputStep>* steps : {&whole_.order, &unread_order_}) {
     for (const OutputStep& step : *steps) {
       for (int k = step.offset; k < step.offset + step.width; ++k) {
         if (!std::isfinite(signals[k])) return k;

@@ -33,6 +33,25 @@ struct SignalSlot {
 
 class CompiledModel {
  public:
+  // One output port's place in an evaluation.
+  struct OutputStep {
+    int leaf;
+    int port;
+    int offset;
+    int width;
+  };
+  // What one evaluation covers: the whole model, or one of its parts (parts()). An evaluation in
+  // a scope computes its signals, derivatives and zero-crossing functions only, and leaves the
+  // rest of the buffers as they were.
+  struct Scope {
+    std::vector<OutputStep> order;  // the ports an input reads, in execution order
+    std::vector<int> leaves;        // every leaf it evaluates
+    std::vector<int> stateful_leaves;
+    std::vector<int> crossing_leaves;
+    std::vector<int> functions;  // its zero-crossing functions
+    std::vector<int> resets;     // its entries in reset_leaves()
+  };
+
   // Flattens and checks `diagram`; throws CompileError naming blocks and ports, attached to the
   // origin of the block or connection at fault.
   static CompiledModel Compile(Diagram diagram);
@@ -78,16 +97,32 @@ class CompiledModel {
   std::string DescribeContinuousState(int index) const;
   std::string DescribeSignal(int offset) const;
 
+  // The whole model as one scope.
+  const Scope& whole() const { return whole_; }
+  // The parts of the model that no signal path joins, when there are several (none otherwise):
+  // independent loops in one diagram. A block that depends on time alone (no inputs, no
+  // continuous state: a Step, a Constant, a sampled noise) joins no parts; it is evaluated in
+  // each part that reads it. Every continuous state belongs to exactly one part, and every
+  // zero-crossing function to one part or, for a block of time alone, to none; an event of a
+  // part can be located and stepped past in that part alone (docs/engine.md, "Events local to
+  // their part").
+  const std::vector<Scope>& parts() const { return parts_; }
+  // The part of zero-crossing function `function` when there are parts, or -1 for a function
+  // of time alone.
+  int part_of_function(int function) const { return function_part_[function]; }
+
   // --- Evaluation of a run, at state.buffers().time and .continuous; none allocates. ---
-  // Every output port that an input reads, in execution order: what the blocks' derivatives,
-  // updates and crossing functions see. The ports nothing reads (logged signals, performance
-  // indices, ports left open) keep their last values until EvaluateUnreadOutputs.
-  void EvaluateOutputs(RunState& state) const;
-  // The output ports no input reads. Requires EvaluateOutputs() at the same point.
+  // Every output port of `scope` that an input reads, in execution order: what the blocks'
+  // derivatives, updates and crossing functions see. The ports nothing reads (logged signals,
+  // performance indices, ports left open) keep their last values until EvaluateUnreadOutputs.
+  void EvaluateOutputs(RunState& state, const Scope& scope) const;
+  // The output ports no input reads. Requires EvaluateOutputs() of the whole model at the same
+  // point.
   void EvaluateUnreadOutputs(RunState& state) const;
-  // Requires EvaluateOutputs() at the same point.
-  void EvaluateDerivatives(RunState& state, double* derivatives) const;
-  void EvaluateZeroCrossings(RunState& state, double* functions) const;
+  // The derivatives of the states of `scope`, into their places in `derivatives`; requires
+  // EvaluateOutputs() of the scope at the same point. Likewise the zero-crossing functions.
+  void EvaluateDerivatives(RunState& state, const Scope& scope, double* derivatives) const;
+  void EvaluateZeroCrossings(RunState& state, const Scope& scope, double* functions) const;
   // Updates the discrete state of the blocks with a sample hit at the state's time. Requires
   // EvaluateOutputs() at the same point. Returns whether any block was updated.
   bool UpdateDiscreteStates(RunState& state) const;
@@ -117,23 +152,16 @@ class CompiledModel {
     BlockSlots slots;
     std::vector<int> output_offset;
   };
-  struct OutputStep {
-    int leaf;
-    int port;
-    int offset;
-    int width;
-  };
-
   CompiledModel() = default;
   friend class ModelCompiler;
 
   std::string name_;
   std::vector<Leaf> leaves_;
-  std::vector<OutputStep> order_;         // the ports an input reads
-  std::vector<OutputStep> unread_order_;  // the others
-  std::vector<int> stateful_leaves_;
+  Scope whole_;
+  std::vector<Scope> parts_;
+  std::vector<int> function_part_;
+  std::vector<OutputStep> unread_order_;  // the ports no input reads
   std::vector<int> sampled_leaves_;
-  std::vector<int> crossing_leaves_;
   std::vector<int> timed_leaves_;
   std::vector<int> reset_leaves_;
   std::vector<double> x0_;

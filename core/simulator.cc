@@ -45,7 +45,7 @@ void CheckConfig(const SimulatorConfig& config) {
 
 Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
                      std::vector<LogRequest> logs)
-    : model_(model), run_(model), config_(std::move(config)), log_({}) {
+    : model_(model), run_(model), config_(std::move(config)), log_({}), scope_(&model.whole()) {
   CheckConfig(config_);
   // An adaptive step must not outgrow the run: with modes held, a zero-crossing function whose
   // input is smooth can go out and back within one long step unseen.
@@ -95,6 +95,18 @@ Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
   probe_functions_ = crossing_functions_;
   last_reset_.assign(model_.reset_leaves().size(), -kNever);
   quick_resets_.assign(model_.reset_leaves().size(), 0);
+  step_end_ = x_;
+  part_crossed_.assign(model_.parts().size(), 0);
+  part_probed_.assign(model_.parts().size(), 0);
+  part_may_step_alone_.assign(model_.parts().size(), 1);
+  for (size_t part = 0; part < model_.parts().size(); ++part) {
+    for (int leaf : model_.parts()[part].leaves) {
+      if (std::binary_search(run_.workspace_leaves().begin(), run_.workspace_leaves().end(),
+                             leaf)) {
+        part_may_step_alone_[part] = 0;
+      }
+    }
+  }
   // A first reset sizes the stepper's temporaries, so that no run allocates.
   stepper_->Reset(config_.start, x_);
 }
@@ -104,7 +116,7 @@ Simulator::~Simulator() = default;
 void Simulator::EvaluateRightHandSide(void* simulator, const double* x, double* dxdt, double t) {
   Simulator& self = *static_cast<Simulator*>(simulator);
   self.EvaluateOutputsAt(t, x);
-  self.model_.EvaluateDerivatives(self.run_, dxdt);
+  self.EvaluateRates(dxdt);
   ++self.stats_.derivative_evaluations;
   // One sum tells whether any derivative is non-finite; only then are the outputs searched.
   double sum = 0;
@@ -131,7 +143,7 @@ void Simulator::EvaluateOutputsAt(double time, const double* state) {
       (bytes == 0 || std::memcmp(state, evaluated_state_.data(), bytes) == 0)) {
     return;
   }
-  model_.EvaluateOutputs(run_);
+  model_.EvaluateOutputs(run_, *scope_);
   outputs_valid_ = true;
   evaluated_time_ = time;
   std::copy_n(state, evaluated_state_.size(), evaluated_state_.begin());
@@ -211,6 +223,30 @@ void Simulator::Evaluate(double time, const std::vector<double>& state) {
   EvaluateOutputsAt(time, state.data());
 }
 
+// The derivatives in the current scope; a part's leaves the other states' derivatives at 0, so
+// that a step of the part alone leaves the other states where they are.
+void Simulator::EvaluateRates(double* rates) {
+  if (scope_ != &model_.whole()) std::fill_n(rates, x_.size(), 0.0);
+  model_.EvaluateDerivatives(run_, *scope_, rates);
+}
+
+void Simulator::EvaluateFunctions(double* functions) {
+  model_.EvaluateZeroCrossings(run_, *scope_, functions);
+}
+
+// The states of the current scope, from `from` into their places in `to`.
+void Simulator::CopyScopeStates(const std::vector<double>& from, std::vector<double>& to) const {
+  if (scope_ == &model_.whole()) {
+    std::copy(from.begin(), from.end(), to.begin());
+    return;
+  }
+  for (int leaf : scope_->stateful_leaves) {
+    const BlockSlots& slots = model_.slots(leaf);
+    std::copy_n(from.begin() + slots.continuous_offset, slots.continuous_size,
+                to.begin() + slots.continuous_offset);
+  }
+}
+
 // Step 4 of the loop: at a major step's time, outputs with the held discrete states and modes,
 // then the discrete updates of blocks with a sample hit, then new modes from the zero-crossing
 // functions, then the reset maps of blocks whose modes changed, then the blocks' workspaces
@@ -220,12 +256,12 @@ void Simulator::Evaluate(double time, const std::vector<double>& state) {
 bool Simulator::SettleAt(double time, bool initial) {
   Evaluate(time, x_);
   bool changed = model_.UpdateDiscreteStates(run_);
-  if (changed) model_.EvaluateOutputs(run_);
+  if (changed) model_.EvaluateOutputs(run_, model_.whole());
   changed = SettleModes(time, initial) || changed;
   // The workspaces advance last, with every input settled at this time; what they change can
   // move a crossing function (a relay watches the other threshold), so the modes follow.
   if (model_.AdvanceWorkspaces(run_)) {
-    model_.EvaluateOutputs(run_);
+    model_.EvaluateOutputs(run_, model_.whole());
     if (model_.num_zero_crossings() > 0) UpdateModes(time, false);
     changed = true;
   }
@@ -247,7 +283,7 @@ bool Simulator::SettleModes(double time, bool initial) {
     if (reset_) UpdateModes(time, true);
   }
   bool modes_changed = false;
-  for (size_t i = 0; i < modes.size(); ++i) {
+  for (int i : scope_->functions) {
     switched_[i] = modes[i] != run_.previous_modes()[i];
     modes_changed = modes_changed || switched_[i];
   }
@@ -261,11 +297,11 @@ bool Simulator::SettleModes(double time, bool initial) {
 // function about to cross back must count as across, or its next crossing, out and back within
 // one step, would go unseen. Leaves the outputs evaluated there with the new modes.
 void Simulator::UpdateModes(double time, bool after_reset) {
-  model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
+  EvaluateFunctions(crossing_functions_.data());
   std::vector<double>& modes = run_.modes();
   bool at_zero = false;
   bool changed = false;
-  for (size_t i = 0; i < modes.size(); ++i) {
+  for (int i : scope_->functions) {
     const double mode = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
     changed = changed || mode != modes[i];
     modes[i] = mode;
@@ -280,6 +316,9 @@ void Simulator::UpdateModes(double time, bool after_reset) {
   } else if (at_zero) {
     ProbeDirections(time, config_.event_tolerance, false);
   }
+  // A probe part by part leaves the outputs at (time, x_) with the new modes in the parts it
+  // probed only.
+  if (changed) outputs_valid_ = false;
   if (changed || after_reset || at_zero) Evaluate(time, x_);
 }
 
@@ -288,14 +327,41 @@ void Simulator::UpdateModes(double time, bool after_reset) {
 // decided by what it does after this instant, not by where the step boundary fell. A function
 // that stays at zero keeps mode 0, and leaving zero is then a crossing (Crossed). With `every`,
 // all functions that are not sliding take their sign at time + delta.
+//
+// In a model of parts, each part with a function at zero is probed alone and evaluated again at
+// (time, x_), so that a limit held in one part (its function at zero at every step's end) costs
+// the others nothing; a function of time alone at zero (a Step at its switch), or `every`,
+// probes the whole model.
 void Simulator::ProbeDirections(double time, double delta, bool every) {
+  if (every || scope_ != &model_.whole() || model_.parts().empty()) {
+    return ProbeScope(time, delta, every);
+  }
+  std::fill(part_probed_.begin(), part_probed_.end(), 0);
+  for (int i : model_.whole().functions) {
+    if (sliding_[i] || crossing_functions_[i] != 0) continue;
+    const int part = model_.part_of_function(i);
+    if (part < 0) return ProbeScope(time, delta, false);
+    part_probed_[part] = 1;
+  }
+  for (size_t part = 0; part < part_probed_.size(); ++part) {
+    if (!part_probed_[part]) continue;
+    scope_ = &model_.parts()[part];
+    outputs_valid_ = false;
+    ProbeScope(time, delta, false);
+    outputs_valid_ = false;
+    Evaluate(time, x_);
+  }
+  scope_ = &model_.whole();
+}
+
+void Simulator::ProbeScope(double time, double delta, bool every) {
   Evaluate(time, x_);
-  model_.EvaluateDerivatives(run_, probe_rate_.data());
+  EvaluateRates(probe_rate_.data());
   for (size_t k = 0; k < x_.size(); ++k) probe_state_[k] = x_[k] + delta * probe_rate_[k];
   Evaluate(time + delta, probe_state_);
-  model_.EvaluateZeroCrossings(run_, probe_functions_.data());
+  EvaluateFunctions(probe_functions_.data());
   std::vector<double>& modes = run_.modes();
-  for (size_t i = 0; i < modes.size(); ++i) {
+  for (int i : scope_->functions) {
     if (!sliding_[i] && (every || crossing_functions_[i] == 0)) {
       modes[i] = Sgn(probe_functions_[i]);
     }
@@ -314,7 +380,7 @@ bool Simulator::ResetStates(double time) {
   constexpr int kZenoResets = 10;
   const std::vector<int>& leaves = model_.reset_leaves();
   bool any = false;
-  for (size_t k = 0; k < leaves.size(); ++k) {
+  for (int k : scope_->resets) {
     if (!model_.ModesChanged(run_, leaves[k])) continue;
     if (!model_.ResetState(run_, leaves[k], x_.data(), scratch_.data())) continue;
     any = true;
@@ -335,7 +401,7 @@ bool Simulator::ResetStates(double time) {
 // With the functions evaluated at a point of the current step: has function i left the side of
 // its held mode? A function held at mode 0 off a slide was exactly at zero and heading nowhere:
 // any side it reaches is a crossing.
-bool Simulator::Crossed(size_t i) const {
+bool Simulator::Crossed(int i) const {
   if (sliding_[i]) return false;
   const double mode = run_.modes()[i];
   const double side = Sgn(crossing_functions_[i]);
@@ -343,7 +409,7 @@ bool Simulator::Crossed(size_t i) const {
 }
 
 bool Simulator::AnyCrossed() const {
-  for (size_t i = 0; i < crossing_functions_.size(); ++i) {
+  for (int i : scope_->functions) {
     if (Crossed(i)) return true;
   }
   return false;
@@ -358,7 +424,7 @@ bool Simulator::CrossedAt(double time, bool interpolated) {
     stepper_->StateAt(time, scratch_);
   }
   Evaluate(time, scratch_);
-  model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
+  EvaluateFunctions(crossing_functions_.data());
   return AnyCrossed();
 }
 
@@ -389,21 +455,20 @@ double Simulator::LocateCrossing(double from, double to) {
     Bisect(before, after, false);
   }
   // The step is cut at the bracket's right end with the method's own state there.
-  stepper_->StateAt(after, x_);
+  stepper_->StateAt(after, scratch_);
+  CopyScopeStates(scratch_, x_);
   Evaluate(after, x_);
-  model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
-  located_function_ = 0;
-  while (located_function_ + 1 < static_cast<int>(crossing_functions_.size()) &&
-         !Crossed(located_function_)) {
-    ++located_function_;
-  }
+  EvaluateFunctions(crossing_functions_.data());
+  const std::vector<int>& functions = scope_->functions;
+  located_function_ =
+      *std::find_if(functions.begin(), functions.end() - 1, [this](int i) { return Crossed(i); });
   // A function that switched at the step's start and is back across at once may be sliding
   // along its surface: it is when, with the mode of the side it is back on, it heads across
   // again, so that with either mode it heads for the other side. (A switch to the wrong side, a
   // rounding residue just past zero, comes back across and then stays: no slide.) A state
   // reset at the start explains an immediate return (a bounce), so it does not count.
   if (after - from <= 2 * config_.event_tolerance && !reset_) {
-    for (size_t i = 0; i < crossing_functions_.size(); ++i) {
+    for (int i : functions) {
       if (may_slide_[i] && switched_[i] && Crossed(i)) sliding_[i] = HeadsBack(i, after);
     }
   }
@@ -414,23 +479,101 @@ double Simulator::LocateCrossing(double from, double to) {
 // its rate, over one Euler step of an event tolerance (as ProbeDirections), of the other sign?
 // The rate, not the value: just past its zero, a function's value says nothing of where it goes.
 // Leaves every mode as it was.
-bool Simulator::HeadsBack(size_t i, double time) {
+bool Simulator::HeadsBack(int i, double time) {
   std::vector<double>& modes = run_.modes();
   const double held = modes[i];
   const double side = Sgn(crossing_functions_[i]);
   modes[i] = side;
   outputs_valid_ = false;
   Evaluate(time, x_);
-  model_.EvaluateZeroCrossings(run_, probe_functions_.data());
+  EvaluateFunctions(probe_functions_.data());
   const double now = probe_functions_[i];
-  model_.EvaluateDerivatives(run_, probe_rate_.data());
+  EvaluateRates(probe_rate_.data());
   const double delta = config_.event_tolerance;
   for (size_t k = 0; k < x_.size(); ++k) probe_state_[k] = x_[k] + delta * probe_rate_[k];
   Evaluate(time + delta, probe_state_);
-  model_.EvaluateZeroCrossings(run_, probe_functions_.data());
+  EvaluateFunctions(probe_functions_.data());
   modes[i] = held;
   outputs_valid_ = false;
   return Sgn(probe_functions_[i] - now) == -side;
+}
+
+// Whether the parts whose functions crossed in the step that ends at `to` may each be stepped
+// past their events alone (StepCrossedPartsPast): the model has parts, the solver steps on a
+// fixed grid (an adaptive step is chosen for every state at once), no log row falls inside the
+// step (a row needs every part at its time), no crossed part has a workspace (those advance at
+// every major step of the whole model), and no step profile is taken (it records the whole
+// model's steps).
+bool Simulator::CrossedPartsMayStepAlone(double to) const {
+  if (model_.parts().empty() || profile_ || !stepper_->steps_on_grid() ||
+      config_.output_step <= 0 || output_grid_.At(next_output_) < to - config_.event_tolerance) {
+    return false;
+  }
+  for (int i : model_.whole().functions) {
+    if (!Crossed(i)) continue;
+    const int part = model_.part_of_function(i);
+    if (part < 0 || !part_may_step_alone_[part]) return false;
+  }
+  return true;
+}
+
+// Each part with a crossing in the step from `from` to `to` is taken past its events alone: its
+// crossing located, the part settled there (new modes and reset maps; there is no sample hit
+// inside a step) and stepped on to `to`, as often as it crosses again, while every other part
+// keeps the step the whole model took. So an event costs evaluations of its own part only, and
+// each part runs exactly as it would in a diagram of its own. Leaves x_ at `to`; the whole
+// model settles there next, as after any step.
+void Simulator::StepCrossedPartsPast(double from, double to) {
+  step_end_ = stepper_->state();
+  std::fill(part_crossed_.begin(), part_crossed_.end(), 0);
+  for (int i : model_.whole().functions) {
+    if (Crossed(i)) part_crossed_[model_.part_of_function(i)] = 1;
+  }
+  // A part that did not cross ended its step uncut, and so did the functions of time alone:
+  // their slides are over, as after any such step.
+  for (int i : model_.whole().functions) {
+    const int part = model_.part_of_function(i);
+    if (part < 0 || !part_crossed_[part]) sliding_[i] = 0;
+  }
+  // Every part starts from the settling at `from`, whatever an earlier part did since.
+  const bool reset_at_from = reset_;
+  bool first = true;
+  for (size_t part = 0; part < part_crossed_.size(); ++part) {
+    if (!part_crossed_[part]) continue;
+    scope_ = &model_.parts()[part];
+    outputs_valid_ = false;
+    reset_ = reset_at_from;
+    // The stepper holds the whole model's step, which is the first part's too; a later part
+    // takes its step again alone (x_ holds every state at `from` but the earlier parts').
+    if (!first) {
+      stepper_->Reset(from, x_);
+      stepper_->Step(to);
+    }
+    first = false;
+    double start = from;
+    for (;;) {
+      const double cut = LocateCrossing(start, to);
+      ++stats_.events;
+      if (cut >= to) break;
+      Evaluate(cut, x_);
+      SettleModes(cut, false);
+      ++stats_.steps;
+      stepper_->Reset(cut, x_);
+      stepper_->Step(to);
+      start = cut;
+      Evaluate(to, stepper_->state());
+      EvaluateFunctions(crossing_functions_.data());
+      if (!AnyCrossed()) {
+        CopyScopeStates(stepper_->state(), x_);
+        for (int i : scope_->functions) sliding_[i] = 0;
+        break;
+      }
+    }
+    CopyScopeStates(x_, step_end_);
+  }
+  scope_ = &model_.whole();
+  outputs_valid_ = false;
+  x_ = step_end_;
 }
 
 // Output-grid points strictly inside the step that ends at `time`, from the interpolant.
@@ -486,7 +629,7 @@ void Simulator::ReportUnderflow(double time, double step) {
   // control cannot follow.
   Evaluate(time, x_);
   scratch_.assign(x_.size(), 0.0);
-  model_.EvaluateDerivatives(run_, scratch_.data());
+  EvaluateRates(scratch_.data());
   int fastest = -1;
   double largest = -1;
   for (size_t i = 0; i < x_.size(); ++i) {
@@ -537,12 +680,16 @@ RunStats Simulator::Run() {
     bool restart = false;
     if (model_.num_zero_crossings() > 0) {
       Evaluate(to, stepper_->state());
-      model_.EvaluateZeroCrossings(run_, crossing_functions_.data());
+      EvaluateFunctions(crossing_functions_.data());
       if (AnyCrossed()) {
-        to = LocateCrossing(from, to);
-        ++stats_.events;
         restart = true;
-        if (profile_) profile_->events.push_back({to, function_leaf_[located_function_]});
+        if (CrossedPartsMayStepAlone(to)) {
+          StepCrossedPartsPast(from, to);
+        } else {
+          to = LocateCrossing(from, to);
+          ++stats_.events;
+          if (profile_) profile_->events.push_back({to, function_leaf_[located_function_]});
+        }
       }
     }
     RecordGridPointsBefore(to);

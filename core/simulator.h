@@ -4,7 +4,8 @@
 // docs/engine.md gives the loop as pseudocode; in short, each major step:
 //   1. integrate from t towards min(stop, next sample hit, next time event) with modes held;
 //   2. if a zero-crossing function left the side of its mode, locate the crossing to
-//      event_tolerance on the step's interpolant and cut the step there;
+//      event_tolerance on the step's interpolant and cut the step there (with a fixed step,
+//      the step of the function's part alone, which is then stepped on to the step's end);
 //   3. log output-grid points inside the step from the interpolant;
 //   4. at the new t: outputs, discrete updates of blocks with a hit, new modes (a function at an
 //      exact zero takes the side it is heading to), the blocks' reset maps, the blocks'
@@ -77,19 +78,25 @@ class Simulator {
  private:
   void Start();
   void Evaluate(double time, const std::vector<double>& state);
+  void EvaluateRates(double* rates);
+  void EvaluateFunctions(double* functions);
+  void CopyScopeStates(const std::vector<double>& from, std::vector<double>& to) const;
   void EvaluateOutputsAt(double time, const double* state);
   static void EvaluateRightHandSide(void* simulator, const double* x, double* dxdt, double t);
   bool SettleAt(double time, bool initial);
   bool SettleModes(double time, bool initial);
   void UpdateModes(double time, bool after_reset);
   void ProbeDirections(double time, double delta, bool every);
+  void ProbeScope(double time, double delta, bool every);
   bool ResetStates(double time);
-  bool Crossed(size_t function) const;
+  bool Crossed(int function) const;
   bool AnyCrossed() const;
   bool CrossedAt(double time, bool interpolated);
   void Bisect(double& before, double& after, bool interpolated);
   double LocateCrossing(double from, double to);
-  bool HeadsBack(size_t function, double time);
+  bool HeadsBack(int function, double time);
+  bool CrossedPartsMayStepAlone(double to) const;
+  void StepCrossedPartsPast(double from, double to);
   void RecordGridPointsBefore(double time);
   void Record(double time);
   void CheckFinite();
@@ -107,6 +114,8 @@ class Simulator {
   SignalLog log_;
   std::unique_ptr<Stepper> stepper_;
   std::vector<double> x_;  // the continuous state at time_
+  // What evaluations cover: the whole model, or one part while it steps past its events alone.
+  const CompiledModel::Scope* scope_;
   std::vector<double> scratch_;
   // The point whose outputs the signal buffer holds, if outputs_valid_.
   bool outputs_valid_ = false;
@@ -124,6 +133,13 @@ class Simulator {
   // Per reset leaf: its last reset and how many resets in a row came within kZenoGap of the last.
   std::vector<double> last_reset_;
   std::vector<int> quick_resets_;
+  // Events local to their part (StepCrossedPartsPast): per part, whether it may step alone and
+  // whether it crossed in this step, or has a function at zero to probe; the whole model's state
+  // at the step's end.
+  std::vector<char> part_may_step_alone_;
+  std::vector<char> part_crossed_;
+  std::vector<char> part_probed_;
+  std::vector<double> step_end_;
   double time_ = 0;
   TimeGrid output_grid_;  // the log's rows when config.output_step > 0
   long next_output_ = 0;  // index of the next output-grid point

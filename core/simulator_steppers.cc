@@ -91,6 +91,8 @@ class FixedStepper final : public SubSteppingStepper<PlainStepper> {
   FixedStepper(RightHandSide system, double start, double step, bool hermite)
       : SubSteppingStepper<PlainStepper>(system, hermite), grid_(start, step) {}
 
+  bool steps_on_grid() const override { return true; }
+
   double Step(double limit) override {
     this->BeginStep();
     // The next grid point; a sliver left by an event just before a grid point joins the step.

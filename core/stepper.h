@@ -63,6 +63,10 @@ class Stepper {
     return false;
   }
 
+  // Whether steps end on a fixed grid (and where a limit cuts them), whatever the state: then a
+  // part of the model stepped alone takes the steps it takes in the whole model.
+  virtual bool steps_on_grid() const { return false; }
+
   long rejected_steps() const { return rejected_steps_; }
 
  protected:

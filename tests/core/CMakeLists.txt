@@ -2,6 +2,7 @@ blocksim_test(NAME engine_tests
   SOURCES
     compile_errors_test.cc
     events_test.cc
+    local_events_test.cc
     exact_switching_test.cc
     parameters_test.cc
     progress_test.cc

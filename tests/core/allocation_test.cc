@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "tests/core/allocation_counter.h"
 #include "tests/core/diagram_runner.h"
@@ -14,28 +15,34 @@ namespace {
 using testing::AddBlock;
 
 // A relay tracking a sine plus a step, through a saturation, with a sampled hold: time events,
-// zero crossings, sample hits and the output grid all in one loop.
-Diagram EverythingLoop() {
-  Diagram d("loop");
-  AddBlock(d, "sine", "Sine", {{"amplitude", 1.0}, {"frequency", 2 * M_PI}});
-  AddBlock(d, "ref", "Step", {{"time", 0.3}, {"before", 0.0}, {"after", 0.2}});
-  AddBlock(d, "error", "Sum", {{"signs", std::string("++-")}});
-  AddBlock(d, "relay", "Sign");
-  AddBlock(d, "limit", "Saturation", {{"lower", -0.5}, {"upper", 0.5}});
-  AddBlock(d, "x", "Integrator");
-  AddBlock(d, "hold", "ZeroOrderHold", {{"period", 0.01}});
-  d.Connect("sine.y", "error.u1");
-  d.Connect("ref.y", "error.u2");
-  d.Connect("x.y", "error.u3");
-  d.Connect("error.y", "relay.u");
-  d.Connect("relay.y", "limit.u");
-  d.Connect("limit.y", "x.u");
-  d.Connect("x.y", "hold.u");
-  return d;
+// zero crossings, sample hits and the output grid all in one loop, each of its blocks' names
+// starting with `prefix`.
+void AddEverythingLoop(Diagram& d, const std::string& prefix, double frequency) {
+  const auto name = [&](const std::string& block) { return prefix + block; };
+  AddBlock(d, name("sine"), "Sine", {{"amplitude", 1.0}, {"frequency", frequency}});
+  AddBlock(d, name("ref"), "Step", {{"time", 0.3}, {"before", 0.0}, {"after", 0.2}});
+  AddBlock(d, name("error"), "Sum", {{"signs", std::string("++-")}});
+  AddBlock(d, name("relay"), "Sign");
+  AddBlock(d, name("limit"), "Saturation", {{"lower", -0.5}, {"upper", 0.5}});
+  AddBlock(d, name("x"), "Integrator");
+  AddBlock(d, name("hold"), "ZeroOrderHold", {{"period", 0.01}});
+  d.Connect(name("sine.y"), name("error.u1"));
+  d.Connect(name("ref.y"), name("error.u2"));
+  d.Connect(name("x.y"), name("error.u3"));
+  d.Connect(name("error.y"), name("relay.u"));
+  d.Connect(name("relay.y"), name("limit.u"));
+  d.Connect(name("limit.y"), name("x.u"));
+  d.Connect(name("x.y"), name("hold.u"));
 }
 
-void ExpectNoAllocationDuringRun(const std::string& solver) {
-  CompiledModel model = CompiledModel::Compile(EverythingLoop());
+// One loop, or (`parts`) two that no signal joins, so that a fixed-step run takes each part
+// past its events alone (docs/engine.md, "Events local to their part").
+void ExpectNoAllocationDuringRun(const std::string& solver, bool parts = false) {
+  Diagram d("loop");
+  AddEverythingLoop(d, "", 2 * M_PI);
+  if (parts) AddEverythingLoop(d, "other_", 5.0);
+  CompiledModel model = CompiledModel::Compile(std::move(d));
+  ASSERT_EQ(model.parts().size(), parts ? 2u : 0u);
   SimulatorConfig config;
   config.solver = solver;
   config.stop = 1.0;
@@ -53,6 +60,10 @@ void ExpectNoAllocationDuringRun(const std::string& solver) {
 TEST(Allocations, NoneDuringAFixedStepRun) {
   ExpectNoAllocationDuringRun("euler");
   ExpectNoAllocationDuringRun("rk4");
+}
+TEST(Allocations, NoneDuringAFixedStepRunOfTwoParts) {
+  ExpectNoAllocationDuringRun("euler", true);
+  ExpectNoAllocationDuringRun("rk4", true);
 }
 TEST(Allocations, NoneDuringAnAdaptiveRun) {
   ExpectNoAllocationDuringRun("dopri5");
