@@ -30,6 +30,8 @@ class ModelCompiler {
                       leaf.block->output_port(output.port).width});
     }
     SplitParts(connections.sources);
+    JoinStateSpans(model_.whole_);
+    for (CompiledModel::Scope& part : model_.parts_) JoinStateSpans(part);
     for (const auto& [name, output] : connections.outports) {
       model_.aliases_.emplace_back(name, model_.SlotOf(output.leaf, output.port));
     }
@@ -182,6 +184,19 @@ class ModelCompiler {
     model_.function_part_.assign(model_.num_modes_, -1);
     for (int p = 0; p < parts; ++p) {
       for (int function : model_.parts_[p].functions) model_.function_part_[function] = p;
+    }
+  }
+
+  // The scope's continuous states as spans, one per run of adjacent stateful leaves.
+  void JoinStateSpans(CompiledModel::Scope& scope) const {
+    for (int leaf : scope.stateful_leaves) {
+      const BlockSlots& slots = model_.slots(leaf);
+      std::vector<CompiledModel::Span>& spans = scope.states;
+      if (!spans.empty() && spans.back().offset + spans.back().size == slots.continuous_offset) {
+        spans.back().size += slots.continuous_size;
+      } else {
+        spans.push_back({slots.continuous_offset, slots.continuous_size});
+      }
     }
   }
 

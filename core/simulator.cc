@@ -98,6 +98,7 @@ Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
   step_end_ = x_;
   part_crossed_.assign(model_.parts().size(), 0);
   part_probed_.assign(model_.parts().size(), 0);
+  part_stale_.assign(model_.parts().size(), 0);
   part_may_step_alone_.assign(model_.parts().size(), 1);
   for (size_t part = 0; part < model_.parts().size(); ++part) {
     for (int leaf : model_.parts()[part].leaves) {
@@ -120,7 +121,9 @@ void Simulator::EvaluateRightHandSide(void* simulator, const double* x, double* 
   ++self.stats_.derivative_evaluations;
   // One sum tells whether any derivative is non-finite; only then are the outputs searched.
   double sum = 0;
-  for (size_t k = 0; k < self.x_.size(); ++k) sum += dxdt[k];
+  for (const CompiledModel::Span& span : self.scope_->states) {
+    for (int k = span.offset; k < span.offset + span.size; ++k) sum += dxdt[k];
+  }
   if (!std::isfinite(sum) && self.non_finite_signal_ < 0) {
     self.non_finite_signal_ = self.model_.FirstNonFiniteOutput(self.run_);
     self.non_finite_time_ = t;
@@ -136,17 +139,27 @@ void Simulator::EvaluateOutputsAt(double time, const double* state) {
   EvaluationBuffers& buffers = run_.buffers();
   buffers.time = time;
   buffers.continuous = state;
-  const size_t bytes = evaluated_state_.size() * sizeof(double);
-  // Bit for bit, so that a skipped evaluation is certain to have given the same signals. A model
-  // without continuous states has no state to compare (and memcmp may not see a null pointer).
-  if (outputs_valid_ && std::memcmp(&time, &evaluated_time_, sizeof time) == 0 &&
-      (bytes == 0 || std::memcmp(state, evaluated_state_.data(), bytes) == 0)) {
+  // Bit for bit, so that a skipped evaluation is certain to have given the same signals; the
+  // states of the scope only, which are all its outputs read (each change of scope forgets the
+  // point).
+  const auto same_states = [&] {
+    for (const CompiledModel::Span& span : scope_->states) {
+      if (std::memcmp(state + span.offset, evaluated_state_.data() + span.offset,
+                      span.size * sizeof(double)) != 0) {
+        return false;
+      }
+    }
+    return true;
+  };
+  if (outputs_valid_ && std::memcmp(&time, &evaluated_time_, sizeof time) == 0 && same_states()) {
     return;
   }
   model_.EvaluateOutputs(run_, *scope_);
   outputs_valid_ = true;
   evaluated_time_ = time;
-  std::copy_n(state, evaluated_state_.size(), evaluated_state_.begin());
+  for (const CompiledModel::Span& span : scope_->states) {
+    std::copy_n(state + span.offset, span.size, evaluated_state_.begin() + span.offset);
+  }
 }
 
 // Sample hits of a period below the time resolution round to the time they follow, and time
@@ -236,14 +249,17 @@ void Simulator::EvaluateFunctions(double* functions) {
 
 // The states of the current scope, from `from` into their places in `to`.
 void Simulator::CopyScopeStates(const std::vector<double>& from, std::vector<double>& to) const {
-  if (scope_ == &model_.whole()) {
-    std::copy(from.begin(), from.end(), to.begin());
-    return;
+  for (const CompiledModel::Span& span : scope_->states) {
+    std::copy_n(from.begin() + span.offset, span.size, to.begin() + span.offset);
   }
-  for (int leaf : scope_->stateful_leaves) {
-    const BlockSlots& slots = model_.slots(leaf);
-    std::copy_n(from.begin() + slots.continuous_offset, slots.continuous_size,
-                to.begin() + slots.continuous_offset);
+}
+
+// probe_state_ = x_ + delta probe_rate_, in the current scope: one Euler step of `delta`.
+void Simulator::EulerProbeState(double delta) {
+  for (const CompiledModel::Span& span : scope_->states) {
+    for (int k = span.offset; k < span.offset + span.size; ++k) {
+      probe_state_[k] = x_[k] + delta * probe_rate_[k];
+    }
   }
 }
 
@@ -296,13 +312,28 @@ bool Simulator::SettleModes(double time, bool initial) {
 // located bracket of their surface (a ball an event tolerance below the floor, rising), and a
 // function about to cross back must count as across, or its next crossing, out and back within
 // one step, would go unseen. Leaves the outputs evaluated there with the new modes.
+//
+// In a model of parts, the outputs are evaluated again only in the parts whose modes changed or
+// that were probed, so that an event or a held limit in one part costs the others nothing.
 void Simulator::UpdateModes(double time, bool after_reset) {
   EvaluateFunctions(crossing_functions_.data());
   std::vector<double>& modes = run_.modes();
+  const bool by_parts = scope_ == &model_.whole() && !model_.parts().empty();
+  std::fill(part_stale_.begin(), part_stale_.end(), 0);
+  std::fill(part_probed_.begin(), part_probed_.end(), 0);
   bool at_zero = false;
   bool changed = false;
+  bool whole_stale = after_reset;
   for (int i : scope_->functions) {
     const double mode = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
+    if (mode != modes[i] && by_parts) {
+      const int part = model_.part_of_function(i);
+      if (part < 0) {
+        whole_stale = true;
+      } else {
+        part_stale_[part] = 1;
+      }
+    }
     changed = changed || mode != modes[i];
     modes[i] = mode;
     at_zero = at_zero || (!sliding_[i] && crossing_functions_[i] == 0);
@@ -314,12 +345,36 @@ void Simulator::UpdateModes(double time, bool after_reset) {
   if (after_reset) {
     ProbeDirections(time, 10 * config_.event_tolerance, true);
   } else if (at_zero) {
-    ProbeDirections(time, config_.event_tolerance, false);
+    whole_stale = !ProbeDirections(time, config_.event_tolerance, false) || whole_stale;
   }
-  // A probe part by part leaves the outputs at (time, x_) with the new modes in the parts it
-  // probed only.
-  if (changed) outputs_valid_ = false;
-  if (changed || after_reset || at_zero) Evaluate(time, x_);
+  if (!changed && !after_reset && !at_zero) return;
+  if (by_parts && !whole_stale) {
+    EvaluatePartsAgain(time);
+  } else {
+    outputs_valid_ = outputs_valid_ && !changed;
+    Evaluate(time, x_);
+  }
+}
+
+// After new modes part by part: the parts marked stale and not probed (a probe leaves its part
+// evaluated at (time, x_) already) are evaluated again alone, and then the whole model's
+// outputs at (time, x_) are all there, every other part's untouched since it was evaluated there.
+void Simulator::EvaluatePartsAgain(double time) {
+  for (size_t part = 0; part < part_stale_.size(); ++part) {
+    if (!part_stale_[part] || part_probed_[part]) continue;
+    scope_ = &model_.parts()[part];
+    outputs_valid_ = false;
+    Evaluate(time, x_);
+  }
+  scope_ = &model_.whole();
+  MarkEvaluated(time);
+}
+
+// The signal buffer holds the outputs of the whole model at (time, x_).
+void Simulator::MarkEvaluated(double time) {
+  outputs_valid_ = true;
+  evaluated_time_ = time;
+  std::copy(x_.begin(), x_.end(), evaluated_state_.begin());
 }
 
 // A function exactly at zero (a threshold on the step grid, a Step at its switch time) takes the
@@ -330,17 +385,20 @@ void Simulator::UpdateModes(double time, bool after_reset) {
 //
 // In a model of parts, each part with a function at zero is probed alone and evaluated again at
 // (time, x_), so that a limit held in one part (its function at zero at every step's end) costs
-// the others nothing; a function of time alone at zero (a Step at its switch), or `every`,
-// probes the whole model.
-void Simulator::ProbeDirections(double time, double delta, bool every) {
+// the others nothing; then ProbeDirections returns true. A function of time alone at zero (a
+// Step at its switch), or `every`, probes the whole model.
+bool Simulator::ProbeDirections(double time, double delta, bool every) {
   if (every || scope_ != &model_.whole() || model_.parts().empty()) {
-    return ProbeScope(time, delta, every);
+    ProbeScope(time, delta, every);
+    return false;
   }
-  std::fill(part_probed_.begin(), part_probed_.end(), 0);
   for (int i : model_.whole().functions) {
     if (sliding_[i] || crossing_functions_[i] != 0) continue;
     const int part = model_.part_of_function(i);
-    if (part < 0) return ProbeScope(time, delta, false);
+    if (part < 0) {
+      ProbeScope(time, delta, false);
+      return false;
+    }
     part_probed_[part] = 1;
   }
   for (size_t part = 0; part < part_probed_.size(); ++part) {
@@ -352,12 +410,13 @@ void Simulator::ProbeDirections(double time, double delta, bool every) {
     Evaluate(time, x_);
   }
   scope_ = &model_.whole();
+  return true;
 }
 
 void Simulator::ProbeScope(double time, double delta, bool every) {
   Evaluate(time, x_);
   EvaluateRates(probe_rate_.data());
-  for (size_t k = 0; k < x_.size(); ++k) probe_state_[k] = x_[k] + delta * probe_rate_[k];
+  EulerProbeState(delta);
   Evaluate(time + delta, probe_state_);
   EvaluateFunctions(probe_functions_.data());
   std::vector<double>& modes = run_.modes();
@@ -490,7 +549,7 @@ bool Simulator::HeadsBack(int i, double time) {
   const double now = probe_functions_[i];
   EvaluateRates(probe_rate_.data());
   const double delta = config_.event_tolerance;
-  for (size_t k = 0; k < x_.size(); ++k) probe_state_[k] = x_[k] + delta * probe_rate_[k];
+  EulerProbeState(delta);
   Evaluate(time + delta, probe_state_);
   EvaluateFunctions(probe_functions_.data());
   modes[i] = held;
@@ -570,10 +629,13 @@ void Simulator::StepCrossedPartsPast(double from, double to) {
       }
     }
     CopyScopeStates(x_, step_end_);
+    // The part's outputs at (to, its state there), where the others' are from the whole
+    // model's step.
+    Evaluate(to, x_);
   }
   scope_ = &model_.whole();
-  outputs_valid_ = false;
   x_ = step_end_;
+  MarkEvaluated(to);
 }
 
 // Output-grid points strictly inside the step that ends at `time`, from the interpolant.

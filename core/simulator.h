@@ -81,12 +81,15 @@ class Simulator {
   void EvaluateRates(double* rates);
   void EvaluateFunctions(double* functions);
   void CopyScopeStates(const std::vector<double>& from, std::vector<double>& to) const;
+  void EulerProbeState(double delta);
   void EvaluateOutputsAt(double time, const double* state);
   static void EvaluateRightHandSide(void* simulator, const double* x, double* dxdt, double t);
   bool SettleAt(double time, bool initial);
   bool SettleModes(double time, bool initial);
   void UpdateModes(double time, bool after_reset);
-  void ProbeDirections(double time, double delta, bool every);
+  void EvaluatePartsAgain(double time);
+  void MarkEvaluated(double time);
+  bool ProbeDirections(double time, double delta, bool every);
   void ProbeScope(double time, double delta, bool every);
   bool ResetStates(double time);
   bool Crossed(int function) const;
@@ -134,11 +137,12 @@ class Simulator {
   std::vector<double> last_reset_;
   std::vector<int> quick_resets_;
   // Events local to their part (StepCrossedPartsPast): per part, whether it may step alone and
-  // whether it crossed in this step, or has a function at zero to probe; the whole model's state
-  // at the step's end.
+  // whether it crossed in this step, has a function at zero to probe, or has new modes; the
+  // whole model's state at the step's end.
   std::vector<char> part_may_step_alone_;
   std::vector<char> part_crossed_;
   std::vector<char> part_probed_;
+  std::vector<char> part_stale_;
   std::vector<double> step_end_;
   double time_ = 0;
   TimeGrid output_grid_;  // the log's rows when config.output_step > 0
