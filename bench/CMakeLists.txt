@@ -28,3 +28,9 @@ target_link_libraries(blocksim_bench_scale PRIVATE blocksim::loader blocksim::bl
                       benchmark::benchmark)
 target_compile_definitions(blocksim_bench_scale PRIVATE BLOCKSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 blocksim_warnings(blocksim_bench_scale)
+
+# Counts the heap through its own malloc family, so it needs an executable of its own.
+add_executable(blocksim_bench_memory memory_bench.cc)
+target_link_libraries(blocksim_bench_memory PRIVATE blocksim::loader blocksim::blocks
+                      benchmark::benchmark)
+blocksim_warnings(blocksim_bench_memory)

@@ -1,5 +1,6 @@
-// Rendering speed: a 1600 x 1200 figure with four axes of two 1e5-point series each, the size a
-// paper figure of long simulation logs has. Layout (decimation included) is also timed alone.
+// Rendering speed: a 1600 x 1200 figure with four axes of two series each, of 1e5 points (a
+// paper figure of a 10 s log at 1e-4 s) and of 1e6 points (a log of every step at 1e-5 s: 8e6
+// points in the figure). Layout (decimation included) is also timed alone.
 
 #include <benchmark/benchmark.h>
 
@@ -43,26 +44,26 @@ Figure FourAxesFigure(int points) {
 }
 
 void BM_LayoutFigure(benchmark::State& state) {
-  const Figure figure = FourAxesFigure(100000);
+  const Figure figure = FourAxesFigure(static_cast<int>(state.range(0)));
   const Font font(DefaultFontPath());
   for (auto _ : state) benchmark::DoNotOptimize(LayoutFigure(figure, font));
 }
-BENCHMARK(BM_LayoutFigure)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LayoutFigure)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 void BM_RenderImage(benchmark::State& state) {
-  const Figure figure = FourAxesFigure(100000);
+  const Figure figure = FourAxesFigure(static_cast<int>(state.range(0)));
   for (auto _ : state) benchmark::DoNotOptimize(RenderImage(figure));
 }
-BENCHMARK(BM_RenderImage)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderImage)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 void BM_RenderPng(benchmark::State& state) {
-  const Figure figure = FourAxesFigure(100000);
+  const Figure figure = FourAxesFigure(static_cast<int>(state.range(0)));
   const std::string path =
       (std::filesystem::temp_directory_path() / "blocksim_bench_render.png").string();
   for (auto _ : state) RenderPng(figure, path);
   std::filesystem::remove(path);
 }
-BENCHMARK(BM_RenderPng)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderPng)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -8,7 +8,8 @@ json="$(mktemp)"
 sweep_json="$(mktemp)"
 startup_json="$(mktemp)"
 scale_json="$(mktemp)"
-trap 'rm -f "$json" "$sweep_json" "$startup_json" "$scale_json"' EXIT
+memory_json="$(mktemp)"
+trap 'rm -f "$json" "$sweep_json" "$startup_json" "$scale_json" "$memory_json"' EXIT
 "$build/bench/blocksim_bench_simulation" --benchmark_repetitions=7 \
   --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true --benchmark_out="$json" --benchmark_out_format=json
 python3 - "$json" <<'PY'
@@ -69,6 +70,7 @@ medians = [b for b in json.load(open(sys.argv[1]))["benchmarks"]
            if b.get("aggregate_name") == "median"]
 for family, counter, scale, unit in (
         ("BM_Chain", "per_step_per_leaf", 1e9, "ns per rk4 step per leaf"),
+        ("BM_LoadCompileChain", "per_leaf", 1e6, "us per leaf to load and compile"),
         ("BM_PaperLoops", "per_loop", 1e3, "ms per loop for 0.05 s simulated")):
     rows = sorted((int(b["run_name"].split("/")[1]), b[counter]) for b in medians
                   if b["run_name"].startswith(family + "/"))
@@ -76,5 +78,14 @@ for family, counter, scale, unit in (
     for size, value in rows:
         print(f"{family}/{size}: {value * scale:.4g} {unit}, {value / smallest:.2f} times "
               f"{family}/{rows[0][0]}'s")
+PY
+# Heap per leaf, counted allocation by allocation (one run each: the counts do not vary).
+"$build/bench/blocksim_bench_memory" --benchmark_out="$memory_json" --benchmark_out_format=json
+python3 - "$memory_json" <<'PY'
+import json, sys
+for b in json.load(open(sys.argv[1]))["benchmarks"]:
+    leaves = b["run_name"].split("/")[1]
+    print(f"chain of {leaves}: peak heap {b['peak_per_leaf']:.0f} B per leaf from load to run end, "
+          f"{b['held_per_leaf']:.0f} B per leaf held by the model and its simulator")
 PY
 "$build/bench/blocksim_bench_render" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true

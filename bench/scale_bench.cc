@@ -4,6 +4,8 @@
 //  - N copies of the paper's NLESO loop (controller and drive, as in
 //    diagrams/paper/fig4_disturbance.xml), each with its own observer bandwidth so that their
 //    friction and limiter events do not coincide: time per loop for 0.05 s of simulated time.
+//  - the same chains as diagram files: load and compile time per leaf (memory_bench.cc measures
+//    the memory);
 // run_benchmarks.sh prints each per-unit median as a ratio to the smallest model's, from one run.
 
 #include <benchmark/benchmark.h>
@@ -13,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/chain_file.h"
 #include "blocks/standard_blocks.h"
 #include "core/loader/diagram_loader.h"
 #include "core/simulator.h"
@@ -21,8 +24,8 @@ namespace {
 
 using namespace blocksim;
 
-constexpr double kChainStep = 1e-3;
-constexpr int kChainSteps = 200;
+using bench::kChainStep;
+using bench::kChainSteps;
 
 void BM_Chain(benchmark::State& state) {
   const int leaves = static_cast<int>(state.range(0));
@@ -49,11 +52,21 @@ void BM_Chain(benchmark::State& state) {
       static_cast<double>(kChainSteps) * leaves,
       benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
-BENCHMARK(BM_Chain)
-    ->Arg(10)
-    ->Arg(100)
-    ->Arg(1000)
-    ->Arg(10000)
+BENCHMARK(BM_Chain)->Apply(bench::ChainLengths)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_LoadCompileChain(benchmark::State& state) {
+  const int leaves = static_cast<int>(state.range(0));
+  const std::filesystem::path path = bench::WriteChainFile(leaves);
+  for (auto _ : state) {
+    LoadedFile file = LoadDiagram(path.string(), StandardBlocks());
+    benchmark::DoNotOptimize(CompileLoaded(std::move(file.diagram), file.loaded));
+  }
+  std::filesystem::remove(path);
+  state.counters["per_leaf"] = benchmark::Counter(
+      leaves, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+BENCHMARK(BM_LoadCompileChain)
+    ->Apply(bench::ChainLengths)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
