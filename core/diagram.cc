@@ -12,17 +12,16 @@ void Diagram::AddEntry(BlockEntry entry) {
     throw CompileError(entry.origin, "block name '" + entry.name +
                                          "' must be non-empty and contain no '.', '/' or space");
   }
-  for (const BlockEntry& existing : blocks_) {
-    if (existing.name == entry.name) {
-      throw CompileError(entry.origin,
-                         "duplicate block name '" + entry.name + "' in diagram '" + name_ + "'");
-    }
+  if (block_names_.count(entry.name) > 0) {
+    throw CompileError(entry.origin,
+                       "duplicate block name '" + entry.name + "' in diagram '" + name_ + "'");
   }
   for (const Boundary& port : inports_) {
     if (port.name == entry.name) {
       throw CompileError(entry.origin, "block name '" + entry.name + "' is already an inport");
     }
   }
+  block_names_.insert(entry.name);
   blocks_.push_back(std::move(entry));
 }
 

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_set>
 #include <vector>
 
 #include "core/base/errors.h"
@@ -77,6 +78,8 @@ class Diagram {
 
   std::string name_;
   std::vector<BlockEntry> blocks_;
+  // The blocks' names, so that a diagram of N blocks is checked for duplicates in O(N).
+  std::unordered_set<std::string> block_names_;
   std::vector<Connection> connections_;
   std::vector<Boundary> inports_;
   std::vector<Boundary> outports_;
