@@ -196,6 +196,11 @@ bool CompiledModel::UpdateDiscreteStates(RunState& state) const {
 
 int CompiledModel::FirstNonFiniteOutput(const RunState& state) const {
   const std::vector<double>& signals = state.signals();
+  // One sum over the buffer tells whether any signal is non-finite (a sum of finite signals that
+  // overflows only costs the search); only then are the ports searched in their order.
+  double sum = 0;
+  for (double signal : signals) sum += signal;
+  if (std::isfinite(sum)) return -1;
   for (const std::vector<OutputStep>* steps : {&whole_.order, &unread_order_}) {
     for (const OutputStep& step : *steps) {
       for (int k = step.offset; k < step.offset + step.width; ++k) {

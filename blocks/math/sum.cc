@@ -32,6 +32,13 @@ BlockType Sum::Describe() {
 }
 
 void Sum::CalcOutput(int, const Context& context, VectorRef output) const {
+  // Most sums are of scalars: added as numbers, in the same order, not as vector expressions.
+  if (output.size() == 1) {
+    double sum = 0;
+    for (size_t i = 0; i < signs_.size(); ++i) sum += signs_[i] * context.input_value(inputs_[i]);
+    output[0] = sum;
+    return;
+  }
   output.setZero();
   for (size_t i = 0; i < signs_.size(); ++i) output += signs_[i] * context.input(inputs_[i]);
 }
