@@ -1,9 +1,9 @@
 // Cost as models grow, per unit of work, so that flat means linear:
 //  - chains of N first-order lags 1/(s + 1) (TransferFunction blocks) driven by a step: time per
 //    rk4 step per leaf, N = 10 .. 10,000;
-//  - N copies of the paper's NLESO loop (controller and drive, as in
-//    diagrams/paper/fig4_disturbance.xml), each with its own observer bandwidth so that their
-//    friction and limiter events do not coincide: time per loop for 0.05 s of simulated time.
+//  - N copies of the paper's LESO loop, each with its own observer bandwidth so that their
+//    friction events do not coincide: time per loop for 2 s of simulated time, as parts of one
+//    model and joined into one part.
 //  - the same chains as diagram files: load and compile time per leaf (memory_bench.cc measures
 //    the memory);
 // run_benchmarks.sh prints each per-unit median as a ratio to the smallest model's, from one run.
@@ -70,33 +70,46 @@ BENCHMARK(BM_LoadCompileChain)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-// N NLESO loops, loop k with omega0 = 35 + k / N rad/s.
-std::string LoopsDiagram(int loops) {
+// N LESO loops (controller and drive, as in diagrams/paper/fig4_disturbance.xml), loop k with
+// omega0 = 35 + k / N rad/s, for 2 s: each motor sticks and slides near 1.2 s, some 450 located
+// events a loop, none at the same time as another loop's. `joined`: one more block, the integral
+// of the sum of all speeds, so that a signal joins the loops into one part and every event
+// cuts the whole model's step (docs/engine.md, "Events local to their part").
+std::string LoopsDiagram(int loops, bool joined) {
   const std::string models = std::string(BLOCKSIM_SOURCE_DIR) + "/models/";
   std::string blocks, connections;
   for (int k = 0; k < loops; ++k) {
     const std::string c = "c" + std::to_string(k), p = "p" + std::to_string(k);
     blocks += "<block name=\"" + c + "\" type=\"model\" src=\"" + models +
-              "eadrc_nleso.xml\" omega0=\"" + std::to_string(35.0 + double(k) / loops) + "\"/>\n";
+              "eadrc_leso.xml\" omega0=\"" + std::to_string(35.0 + double(k) / loops) + "\"/>\n";
     blocks += "<block name=\"" + p + "\" type=\"model\" src=\"" + models + "pmdc_drive.xml\"/>\n";
     connections += "<connect from=\"ref.y\" to=\"" + c + ".r\"/>\n";
     connections += "<connect from=\"" + p + ".y_measured\" to=\"" + c + ".y\"/>\n";
     connections += "<connect from=\"" + p + ".v_applied\" to=\"" + c + ".u_applied\"/>\n";
     connections += "<connect from=\"" + c + ".u\" to=\"" + p + ".v\"/>\n";
     connections += "<connect from=\"zero.y\" to=\"" + p + ".T_ext\"/>\n";
+    if (joined) {
+      connections +=
+          "<connect from=\"" + p + ".y\" to=\"speeds.u" + std::to_string(k + 1) + "\"/>\n";
+    }
   }
-  return "<diagram name=\"loops\">\n<simulation stop=\"0.05\" solver=\"rk4\" step=\"1e-4\" "
+  if (joined) {
+    blocks += "<block name=\"speeds\" type=\"Sum\" signs=\"" + std::string(loops, '+') + "\"/>\n";
+    blocks += "<block name=\"total\" type=\"Integrator\"/>\n";
+    connections += "<connect from=\"speeds.y\" to=\"total.u\"/>\n";
+  }
+  return "<diagram name=\"loops\">\n<simulation stop=\"2\" solver=\"rk4\" step=\"1e-4\" "
          "output-step=\"1e-3\"/>\n<blocks>\n<block name=\"ref\" type=\"Step\" time=\"0\" "
          "before=\"0\" after=\"1\"/>\n<block name=\"zero\" type=\"Constant\" value=\"0\"/>\n" +
          blocks + "</blocks>\n<connections>\n" + connections +
          "</connections>\n<log><signal port=\"p0.y\" as=\"y0\"/></log>\n</diagram>\n";
 }
 
-void BM_PaperLoops(benchmark::State& state) {
+void RunLoops(benchmark::State& state, bool joined) {
   const int loops = static_cast<int>(state.range(0));
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      ("blocksim_scale_loops_" + std::to_string(loops) + ".xml");
-  std::ofstream(path) << LoopsDiagram(loops);
+  std::ofstream(path) << LoopsDiagram(loops, joined);
   LoadedFile file = LoadDiagram(path.string(), StandardBlocks());
   std::filesystem::remove(path);
   CompiledModel model = CompileLoaded(std::move(file.diagram), file.loaded);
@@ -107,11 +120,22 @@ void BM_PaperLoops(benchmark::State& state) {
       loops, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
   state.counters["events"] = static_cast<double>(events);
 }
+
+void BM_PaperLoops(benchmark::State& state) { RunLoops(state, false); }
 BENCHMARK(BM_PaperLoops)
     ->Arg(1)
     ->Arg(4)
     ->Arg(16)
     ->Arg(100)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+// The same loops joined into one part: the cost of events that cut the whole model.
+void BM_PaperLoopsJoined(benchmark::State& state) { RunLoops(state, true); }
+BENCHMARK(BM_PaperLoopsJoined)
+    ->Arg(1)
+    ->Arg(4)
+    ->Arg(16)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 

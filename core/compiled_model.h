@@ -18,6 +18,7 @@
 #include "core/block_recipe.h"
 #include "core/context.h"
 #include "core/diagram.h"
+#include "core/state_span.h"
 
 namespace blocksim {
 
@@ -43,16 +44,11 @@ class CompiledModel {
   // What one evaluation covers: the whole model, or one of its parts (parts()). An evaluation in
   // a scope computes its signals, derivatives and zero-crossing functions only, and leaves the
   // rest of the buffers as they were.
-  // A run of contiguous continuous-state elements.
-  struct Span {
-    int offset;
-    int size;
-  };
   struct Scope {
     std::vector<OutputStep> order;  // the ports an input reads, in execution order
     std::vector<int> leaves;        // every leaf it evaluates
     std::vector<int> stateful_leaves;
-    std::vector<Span> states;  // its continuous states, adjacent leaves' joined
+    std::vector<StateSpan> states;  // its continuous states, adjacent leaves' joined
     std::vector<int> crossing_leaves;
     std::vector<int> functions;  // its zero-crossing functions
     std::vector<int> resets;     // its entries in reset_leaves()

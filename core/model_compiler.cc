@@ -191,7 +191,7 @@ class ModelCompiler {
   void JoinStateSpans(CompiledModel::Scope& scope) const {
     for (int leaf : scope.stateful_leaves) {
       const BlockSlots& slots = model_.slots(leaf);
-      std::vector<CompiledModel::Span>& spans = scope.states;
+      std::vector<StateSpan>& spans = scope.states;
       if (!spans.empty() && spans.back().offset + spans.back().size == slots.continuous_offset) {
         spans.back().size += slots.continuous_size;
       } else {

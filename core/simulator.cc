@@ -121,7 +121,7 @@ void Simulator::EvaluateRightHandSide(void* simulator, const double* x, double* 
   ++self.stats_.derivative_evaluations;
   // One sum tells whether any derivative is non-finite; only then are the outputs searched.
   double sum = 0;
-  for (const CompiledModel::Span& span : self.scope_->states) {
+  for (const StateSpan& span : self.scope_->states) {
     for (int k = span.offset; k < span.offset + span.size; ++k) sum += dxdt[k];
   }
   if (!std::isfinite(sum) && self.non_finite_signal_ < 0) {
@@ -143,7 +143,7 @@ void Simulator::EvaluateOutputsAt(double time, const double* state) {
   // states of the scope only, which are all its outputs read (each change of scope forgets the
   // point).
   const auto same_states = [&] {
-    for (const CompiledModel::Span& span : scope_->states) {
+    for (const StateSpan& span : scope_->states) {
       if (std::memcmp(state + span.offset, evaluated_state_.data() + span.offset,
                       span.size * sizeof(double)) != 0) {
         return false;
@@ -157,7 +157,7 @@ void Simulator::EvaluateOutputsAt(double time, const double* state) {
   model_.EvaluateOutputs(run_, *scope_);
   outputs_valid_ = true;
   evaluated_time_ = time;
-  for (const CompiledModel::Span& span : scope_->states) {
+  for (const StateSpan& span : scope_->states) {
     std::copy_n(state + span.offset, span.size, evaluated_state_.begin() + span.offset);
   }
 }
@@ -236,12 +236,11 @@ void Simulator::Evaluate(double time, const std::vector<double>& state) {
   EvaluateOutputsAt(time, state.data());
 }
 
-// The derivatives in the current scope; a part's leaves the other states' derivatives at 0, so
-// that a step of the part alone leaves the other states where they are.
-void Simulator::EvaluateRates(double* rates) {
-  if (scope_ != &model_.whole()) std::fill_n(rates, x_.size(), 0.0);
-  model_.EvaluateDerivatives(run_, *scope_, rates);
-}
+// The derivatives in the current scope. A part's leaves the other elements of `rates` as they
+// were: what a step of the part alone makes of the other states is never read, since only the
+// part's own states are taken from it (CopyScopeStates), so that no work on the whole state
+// vector is done per evaluation of a part.
+void Simulator::EvaluateRates(double* rates) { model_.EvaluateDerivatives(run_, *scope_, rates); }
 
 void Simulator::EvaluateFunctions(double* functions) {
   model_.EvaluateZeroCrossings(run_, *scope_, functions);
@@ -249,14 +248,14 @@ void Simulator::EvaluateFunctions(double* functions) {
 
 // The states of the current scope, from `from` into their places in `to`.
 void Simulator::CopyScopeStates(const std::vector<double>& from, std::vector<double>& to) const {
-  for (const CompiledModel::Span& span : scope_->states) {
+  for (const StateSpan& span : scope_->states) {
     std::copy_n(from.begin() + span.offset, span.size, to.begin() + span.offset);
   }
 }
 
 // probe_state_ = x_ + delta probe_rate_, in the current scope: one Euler step of `delta`.
 void Simulator::EulerProbeState(double delta) {
-  for (const CompiledModel::Span& span : scope_->states) {
+  for (const StateSpan& span : scope_->states) {
     for (int k = span.offset; k < span.offset + span.size; ++k) {
       probe_state_[k] = x_[k] + delta * probe_rate_[k];
     }
@@ -478,7 +477,7 @@ bool Simulator::AnyCrossed() const {
 // method's own state there.
 bool Simulator::CrossedAt(double time, bool interpolated) {
   if (interpolated) {
-    stepper_->InterpolatedStateAt(time, scratch_);
+    stepper_->InterpolatedStateAt(time, scratch_, scope_->states);
   } else {
     stepper_->StateAt(time, scratch_);
   }

@@ -44,7 +44,8 @@ class SubSteppingStepper : public Stepper {
     plain_.do_step(system_, x0_, t0_, state, time - t0_);
   }
 
-  void InterpolatedStateAt(double time, State& state) override {
+  void InterpolatedStateAt(double time, State& state,
+                           const std::vector<StateSpan>& spans) override {
     if (!hermite_) return StateAt(time, state);
     if (!rates_known_) {
       system_(x0_, rate0_, t0_);
@@ -57,8 +58,10 @@ class SubSteppingStepper : public Stepper {
     const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s);
     const double h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
     state.resize(x0_.size());
-    for (size_t i = 0; i < x0_.size(); ++i) {
-      state[i] = h00 * x0_[i] + h10 * h * rate0_[i] + h01 * x1_[i] + h11 * h * rate1_[i];
+    for (const StateSpan& span : spans) {
+      for (int i = span.offset; i < span.offset + span.size; ++i) {
+        state[i] = h00 * x0_[i] + h10 * h * rate0_[i] + h01 * x1_[i] + h11 * h * rate1_[i];
+      }
     }
   }
 

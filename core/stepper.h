@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/simulator_config.h"
+#include "core/state_span.h"
 
 namespace blocksim {
 
@@ -49,9 +50,12 @@ class Stepper {
   // a fresh sub-step from the step's start (fixed and controlled steppers).
   virtual void StateAt(double time, std::vector<double>& state) = 0;
   // A cheaper estimate of the same, for searching the step for a crossing: the dense output
-  // where there is one, else a cubic Hermite through the step's ends and their derivatives.
+  // where there is one, else a cubic Hermite through the step's ends and their derivatives,
+  // computed for the elements in `spans` only (the others are left as they were, or set too).
   // The default is StateAt.
-  virtual void InterpolatedStateAt(double time, std::vector<double>& state) {
+  virtual void InterpolatedStateAt(double time, std::vector<double>& state,
+                                   const std::vector<StateSpan>& spans) {
+    (void)spans;
     StateAt(time, state);
   }
 
