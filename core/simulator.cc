@@ -155,6 +155,7 @@ void Simulator::EvaluateOutputsAt(double time, const double* state) {
     return;
   }
   model_.EvaluateOutputs(run_, *scope_);
+  functions_current_ = false;
   outputs_valid_ = true;
   evaluated_time_ = time;
   for (const StateSpan& span : scope_->states) {
@@ -191,6 +192,7 @@ void Simulator::Start() {
   std::fill(last_reset_.begin(), last_reset_.end(), -kNever);
   std::fill(quick_resets_.begin(), quick_resets_.end(), 0);
   non_finite_signal_ = -1;
+  functions_current_ = false;
   time_ = config_.start;
   SettleAt(time_, true);
   CheckFinite();
@@ -271,12 +273,16 @@ void Simulator::EulerProbeState(double delta) {
 bool Simulator::SettleAt(double time, bool initial) {
   Evaluate(time, x_);
   bool changed = model_.UpdateDiscreteStates(run_);
-  if (changed) model_.EvaluateOutputs(run_, model_.whole());
+  if (changed) {
+    model_.EvaluateOutputs(run_, model_.whole());
+    functions_current_ = false;
+  }
   changed = SettleModes(time, initial) || changed;
   // The workspaces advance last, with every input settled at this time; what they change can
   // move a crossing function (a relay watches the other threshold), so the modes follow.
   if (model_.AdvanceWorkspaces(run_)) {
     model_.EvaluateOutputs(run_, model_.whole());
+    functions_current_ = false;
     if (model_.num_zero_crossings() > 0) UpdateModes(time, false);
     changed = true;
   }
@@ -315,7 +321,8 @@ bool Simulator::SettleModes(double time, bool initial) {
 // In a model of parts, the outputs are evaluated again only in the parts whose modes changed or
 // that were probed, so that an event or a held limit in one part costs the others nothing.
 void Simulator::UpdateModes(double time, bool after_reset) {
-  EvaluateFunctions(crossing_functions_.data());
+  if (!functions_current_) EvaluateFunctions(crossing_functions_.data());
+  functions_current_ = false;
   std::vector<double>& modes = run_.modes();
   const bool by_parts = scope_ == &model_.whole() && !model_.parts().empty();
   std::fill(part_stale_.begin(), part_stale_.end(), 0);
@@ -742,7 +749,9 @@ RunStats Simulator::Run() {
     if (model_.num_zero_crossings() > 0) {
       Evaluate(to, stepper_->state());
       EvaluateFunctions(crossing_functions_.data());
-      if (AnyCrossed()) {
+      // Uncrossed, the functions are those the settling at `to` would compute again.
+      functions_current_ = !AnyCrossed();
+      if (!functions_current_) {
         restart = true;
         if (CrossedPartsMayStepAlone(to)) {
           StepCrossedPartsPast(from, to);

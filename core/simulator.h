@@ -125,6 +125,9 @@ class Simulator {
   double evaluated_time_ = 0;
   std::vector<double> evaluated_state_;
   std::vector<double> crossing_functions_;
+  // crossing_functions_ are the whole model's at the point the outputs were last evaluated, with
+  // the current modes: the settling after an uncrossed step need not compute them again.
+  bool functions_current_ = false;
   std::vector<char> sliding_;    // per function: neither side holds; mode 0 until a step ends uncut
   std::vector<char> switched_;   // per function: its mode changed at time_
   std::vector<char> may_slide_;  // per function: not a function of a block with a reset map
