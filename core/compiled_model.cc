@@ -145,8 +145,9 @@ void CompiledModel::EvaluateOutputs(RunState& state, const Scope& scope) const {
   EvaluateSteps(scope.order, state);
 }
 
-void CompiledModel::EvaluateUnreadOutputs(RunState& state) const {
-  EvaluateSteps(unread_order_, state);
+void CompiledModel::EvaluateOutputSteps(RunState& state,
+                                        const std::vector<OutputStep>& steps) const {
+  EvaluateSteps(steps, state);
 }
 
 void CompiledModel::EvaluateDerivatives(RunState& state, const Scope& scope,

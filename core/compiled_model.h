@@ -115,12 +115,14 @@ class CompiledModel {
 
   // --- Evaluation of a run, at state.buffers().time and .continuous; none allocates. ---
   // Every output port of `scope` that an input reads, in execution order: what the blocks'
-  // derivatives, updates and crossing functions see. The ports nothing reads (logged signals,
-  // performance indices, ports left open) keep their last values until EvaluateUnreadOutputs.
+  // derivatives, updates and crossing functions see. The ports no input reads (logged signals,
+  // performance indices, ports left open) keep their last values until EvaluateOutputSteps.
   void EvaluateOutputs(RunState& state, const Scope& scope) const;
-  // The output ports no input reads. Requires EvaluateOutputs() of the whole model at the same
-  // point.
-  void EvaluateUnreadOutputs(RunState& state) const;
+  // The output ports no input reads, in execution order.
+  const std::vector<OutputStep>& unread_outputs() const { return unread_order_; }
+  // Some of them (`steps`, in execution order). Requires EvaluateOutputs() of the whole model at
+  // the same point.
+  void EvaluateOutputSteps(RunState& state, const std::vector<OutputStep>& steps) const;
   // The derivatives of the states of `scope`, into their places in `derivatives`; requires
   // EvaluateOutputs() of the scope at the same point. Likewise the zero-crossing functions.
   void EvaluateDerivatives(RunState& state, const Scope& scope, double* derivatives) const;

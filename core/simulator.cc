@@ -65,6 +65,14 @@ Simulator::Simulator(const CompiledModel& model, SimulatorConfig config,
     }
   }
   log_ = SignalLog(std::move(names));
+  for (const CompiledModel::OutputStep& step : model_.unread_outputs()) {
+    const bool logged = std::any_of(log_offsets_.begin(), log_offsets_.end(), [&](int offset) {
+      return offset >= step.offset && offset < step.offset + step.width;
+    });
+    const bool index =
+        model_.block(step.leaf).output_port(step.port).role == OutputRole::kPerformanceIndex;
+    if (logged || index) row_outputs_.push_back(step);
+  }
   log_row_.resize(log_offsets_.size());
   // The rows the run will log are reserved up front, so that logging allocates nothing during
   // the run, up to about a million; a longer log grows as it goes, so that a run of 1e7 rows
@@ -657,9 +665,10 @@ void Simulator::RecordGridPointsBefore(double time) {
   }
 }
 
-// The ports nothing reads are computed here only, at the rows they are logged at.
+// The ports no input reads are computed here only, at the rows they are logged at, and only
+// those logged or declared a performance index.
 void Simulator::Record(double time) {
-  model_.EvaluateUnreadOutputs(run_);
+  model_.EvaluateOutputSteps(run_, row_outputs_);
   CheckFiniteSignals(time);
   const std::vector<double>& signals = run_.signals();
   for (size_t k = 0; k < log_offsets_.size(); ++k) log_row_[k] = signals[log_offsets_[k]];
@@ -794,6 +803,8 @@ RunStats Simulator::Run() {
   }
   // The run's last value is logged even when the output grid does not divide the run.
   if (log_.times().back() != time_) Record(time_);
+  // Every port holds its value at the run's end (SignalValue), the ones nothing logs included.
+  model_.EvaluateOutputSteps(run_, model_.unread_outputs());
   stats_.rejected_steps = stepper_->rejected_steps() - rejected_before_;
   stats_.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -113,6 +113,9 @@ class Simulator {
   RunState run_;
   SimulatorConfig config_;
   std::vector<int> log_offsets_;
+  // The ports no input reads that each log row computes: the logged ones and the performance
+  // indices (which a failed run reports as they stood at its last row).
+  std::vector<CompiledModel::OutputStep> row_outputs_;
   std::vector<double> log_row_;
   SignalLog log_;
   std::unique_ptr<Stepper> stepper_;
