@@ -26,8 +26,9 @@ std::string Executable() {
   return chosen != nullptr && *chosen != '\0' ? chosen : BLOCKSIM_EXE;
 }
 
-// Runs `argv` with stdout and stderr to /dev/null and waits for it; whether it exited with 0.
-bool RunProcess(const std::vector<std::string>& argv) {
+// Runs `argv` in `environment` with stdout and stderr to /dev/null and waits for it; whether it
+// exited with 0.
+bool RunProcess(const std::vector<std::string>& argv, char* const* environment) {
   std::vector<char*> pointers;
   for (const std::string& arg : argv) pointers.push_back(const_cast<char*>(arg.c_str()));
   pointers.push_back(nullptr);
@@ -36,7 +37,8 @@ bool RunProcess(const std::vector<std::string>& argv) {
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
   pid_t pid;
-  const int failed = posix_spawn(&pid, pointers[0], &actions, nullptr, pointers.data(), environ);
+  const int failed =
+      posix_spawn(&pid, pointers[0], &actions, nullptr, pointers.data(), environment);
   posix_spawn_file_actions_destroy(&actions);
   if (failed) return false;
   int status = 0;
@@ -44,9 +46,10 @@ bool RunProcess(const std::vector<std::string>& argv) {
   return WIFEXITED(status) && WEXITSTATUS(status) == 0;
 }
 
-void Measure(benchmark::State& state, const std::vector<std::string>& argv) {
+void Measure(benchmark::State& state, const std::vector<std::string>& argv,
+             char* const* environment = environ) {
   for (auto _ : state) {
-    if (!RunProcess(argv)) {
+    if (!RunProcess(argv, environment)) {
       state.SkipWithError(("failed: " + argv[0] + " " + argv[1]).c_str());
       break;
     }
@@ -68,9 +71,20 @@ void BM_StartRunWithoutFigures(benchmark::State& state) {
           {Executable(), "run", kSource + "/tests/cli/data/first_order.xml", "-q", "-o", kOutput});
 }
 // The same kind of run with one 320 x 240 figure: what the first figure costs.
-void BM_StartRunWithAFigure(benchmark::State& state) {
-  Measure(state, {Executable(), "run", kSource + "/tests/cli/data/ramp_integral.xml", "-q", "-o",
-                  kOutput});
+const std::vector<std::string> kRunWithAFigure = {
+    Executable(), "run", kSource + "/tests/cli/data/ramp_integral.xml", "-q", "-o", kOutput};
+void BM_StartRunWithAFigure(benchmark::State& state) { Measure(state, kRunWithAFigure); }
+// The same with Mesa's shader cache off, so that the process compiles its shaders itself: what
+// the cache, which keeps them between processes, saves a first figure.
+void BM_StartRunWithAFigureUncached(benchmark::State& state) {
+  std::vector<std::string> variables = {"MESA_SHADER_CACHE_DISABLE=true"};
+  for (char** variable = environ; *variable != nullptr; ++variable) {
+    variables.push_back(*variable);
+  }
+  std::vector<char*> environment;
+  for (std::string& variable : variables) environment.push_back(variable.data());
+  environment.push_back(nullptr);
+  Measure(state, kRunWithAFigure, environment.data());
 }
 
 BENCHMARK(BM_StartTrue)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -79,6 +93,7 @@ BENCHMARK(BM_StartBlocks)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StartValidate)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StartRunWithoutFigures)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StartRunWithAFigure)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StartRunWithAFigureUncached)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 
