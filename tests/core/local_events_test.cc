@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -136,6 +137,45 @@ TEST(LocalEvents, EachPartRunsExactlyAsAlone) {
       }
     }
     EXPECT_EQ(together.stats.events, events_alone) << solver;
+  }
+}
+
+// x' = +-1 from a relay on x with thresholds +-0.5: a triangle wave between them, whose relay
+// keeps its side in a workspace, so that its part's events cut the whole model's step.
+void AddRelayOscillator(Diagram& d, const std::string& name) {
+  AddBlock(d, name + "_relay", "Relay",
+           {{"on_point", 0.5}, {"off_point", -0.5}, {"on_value", -1.0}, {"off_value", 1.0}});
+  AddBlock(d, name, "Integrator");
+  d.Connect(name + ".y", name + "_relay.u");
+  d.Connect(name + "_relay.y", name + ".u");
+}
+
+// Where a part may not step alone (a part with a workspace; an adaptive solver), its events cut
+// the whole model, and the parts still agree with their runs alone to the solver's accuracy.
+TEST(LocalEvents, WhereTheWholeModelIsCutThePartsStillAgreeWithTheirRunsAlone) {
+  std::vector<PartSpec> parts = FourParts();
+  parts.push_back({"relay", [](Diagram& d) { AddRelayOscillator(d, "relay"); }});
+  for (const std::string solver : {"rk4", "dopri5"}) {
+    SimulatorConfig config = Config(solver);
+    config.rtol = 1e-10;
+    config.atol = 1e-12;
+    std::vector<LogRequest> logs;
+    for (const PartSpec& part : parts) logs.push_back({part.name + ".y", -1, part.name});
+    const auto together = RunDiagram(DiagramOf(parts), config, logs);
+    for (const PartSpec& part : parts) {
+      const auto alone = RunDiagram(DiagramOf({part}), config, {{part.name + ".y", -1, part.name}});
+      ASSERT_EQ(alone.log.rows(), together.log.rows()) << solver;
+      const int column = together.log.FindColumn(part.name);
+      double worst = 0;
+      for (size_t row = 0; row < alone.log.rows(); ++row) {
+        worst =
+            std::max(worst, std::abs(alone.log.value(row, 0) - together.log.value(row, column)));
+      }
+      // The whole model's cuts move a part's steps, not its accuracy: a cut rk4 step differs
+      // from an uncut one by the method's error over a step, of order h^5 (measured 9e-15);
+      // dopri5's, by what its tolerances allow (measured 9e-10).
+      EXPECT_LT(worst, solver == "rk4" ? 1e-12 : 1e-8) << solver << " " << part.name;
+    }
   }
 }
 
