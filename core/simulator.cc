@@ -493,8 +493,10 @@ bool Simulator::AnyCrossed() const {
 bool Simulator::CrossedAt(double time, bool interpolated) {
   if (interpolated) {
     stepper_->InterpolatedStateAt(time, scratch_, scope_->states);
+    method_state_time_ = kNever;
   } else {
     stepper_->StateAt(time, scratch_);
+    method_state_time_ = time;
   }
   Evaluate(time, scratch_);
   EvaluateFunctions(crossing_functions_.data());
@@ -516,6 +518,7 @@ void Simulator::Bisect(double& before, double& after, bool interpolated) {
 // (Stepper::InterpolatedStateAt), then the bracket's ends checked on the method's own states;
 // where the two disagree, bisection on the method's states from there.
 double Simulator::LocateCrossing(double from, double to) {
+  method_state_time_ = kNever;
   double before = from, after = to;
   Bisect(before, after, true);
   if (before > from && CrossedAt(before, false)) {
@@ -527,8 +530,9 @@ double Simulator::LocateCrossing(double from, double to) {
     after = to;
     Bisect(before, after, false);
   }
-  // The step is cut at the bracket's right end with the method's own state there.
-  stepper_->StateAt(after, scratch_);
+  // The step is cut at the bracket's right end with the method's own state there (which the
+  // check of the bracket's end may have left in scratch_ already).
+  if (method_state_time_ != after) stepper_->StateAt(after, scratch_);
   CopyScopeStates(scratch_, x_);
   Evaluate(after, x_);
   EvaluateFunctions(crossing_functions_.data());

@@ -123,6 +123,8 @@ class Simulator {
   // What evaluations cover: the whole model, or one part while it steps past its events alone.
   const CompiledModel::Scope* scope_;
   std::vector<double> scratch_;
+  // When scratch_ holds the method's own state inside the last step (CrossedAt), its time.
+  double method_state_time_ = 0;
   // The point whose outputs the signal buffer holds, if outputs_valid_.
   bool outputs_valid_ = false;
   double evaluated_time_ = 0;
