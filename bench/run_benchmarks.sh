@@ -71,7 +71,8 @@ medians = [b for b in json.load(open(sys.argv[1]))["benchmarks"]
 for family, counter, scale, unit in (
         ("BM_Chain", "per_step_per_leaf", 1e9, "ns per rk4 step per leaf"),
         ("BM_LoadCompileChain", "per_leaf", 1e6, "us per leaf to load and compile"),
-        ("BM_PaperLoops", "per_loop", 1e3, "ms per loop for 0.05 s simulated")):
+        ("BM_PaperLoops", "per_loop", 1e3, "ms per loop for 2 s simulated"),
+        ("BM_PaperLoopsJoined", "per_loop", 1e3, "ms per loop for 2 s simulated, joined")):
     rows = sorted((int(b["run_name"].split("/")[1]), b[counter]) for b in medians
                   if b["run_name"].startswith(family + "/"))
     smallest = rows[0][1]

@@ -1,11 +1,11 @@
 // Cost as models grow, per unit of work, so that flat means linear:
 //  - chains of N first-order lags 1/(s + 1) (TransferFunction blocks) driven by a step: time per
 //    rk4 step per leaf, N = 10 .. 10,000;
+//  - the same chains as diagram files: load and compile time per leaf (memory_bench.cc measures
+//    the memory);
 //  - N copies of the paper's LESO loop, each with its own observer bandwidth so that their
 //    friction events do not coincide: time per loop for 2 s of simulated time, as parts of one
 //    model and joined into one part.
-//  - the same chains as diagram files: load and compile time per leaf (memory_bench.cc measures
-//    the memory);
 // run_benchmarks.sh prints each per-unit median as a ratio to the smallest model's, from one run.
 
 #include <benchmark/benchmark.h>
