@@ -82,18 +82,18 @@ double Control(const Loop& loop, const double* s) {
   return u0 - s[kXhat3] / kB0;
 }
 
-Modes ModesAt(const Loop& loop, const double* s) {
-  const double u = Control(loop, s);
+// The choices at a step's start, from its state and the control computed there.
+Modes ModesAt(const double* s, double u) {
   const double w = s[kW];
   return {static_cast<double>((w > 0) - (w < 0)),
           u > kVoltageLimit ? 1 : (u < -kVoltageLimit ? -1 : 0)};
 }
 
-// One loop's derivatives at (t, s) with its modes held; writes its outputs when asked.
-void LoopDerivatives(const Loop& loop, double t, const double* s, const Modes& modes,
+// One loop's derivatives at (t, s), u = Control(loop, s), with its modes held; writes its
+// outputs when asked.
+void LoopDerivatives(const Loop& loop, double t, const double* s, double u, const Modes& modes,
                      double load_torque, double* ds, Outputs* outputs) {
   const double y = s[kW] / kN;
-  const double u = Control(loop, s);
   const double v = modes.limiter > 0 ? kVoltageLimit : (modes.limiter < 0 ? -kVoltageLimit : u);
 
   const double tracking = s[kZ1] - kReference;
@@ -136,10 +136,20 @@ struct Point {
   Modes nleso, leso;
 };
 
-void Derivatives(const Point& p, const State& x, State& dx, Outputs* nleso = nullptr,
-                 Outputs* leso = nullptr) {
-  LoopDerivatives(kNlesoLoop, p.time, x.data(), p.nleso, p.load_torque, dx.data(), nleso);
-  LoopDerivatives(kLesoLoop, p.time, x.data() + kLoopStates, p.leso, p.load_torque,
+// Both loops' controls at x: what their modes and derivatives read.
+struct Controls {
+  double nleso, leso;
+};
+
+Controls ControlsAt(const State& x) {
+  return {Control(kNlesoLoop, x.data()), Control(kLesoLoop, x.data() + kLoopStates)};
+}
+
+void Derivatives(const Point& p, const State& x, const Controls& u, State& dx,
+                 Outputs* nleso = nullptr, Outputs* leso = nullptr) {
+  LoopDerivatives(kNlesoLoop, p.time, x.data(), u.nleso, p.nleso, p.load_torque, dx.data(),
+                  nleso);
+  LoopDerivatives(kLesoLoop, p.time, x.data() + kLoopStates, u.leso, p.leso, p.load_torque,
                   dx.data() + kLoopStates, leso);
 }
 
@@ -159,31 +169,36 @@ FusedFigure4Result FusedFigure4::Run() {
   State k1, k2, k3, k4, trial;
   for (long step = 0;; ++step) {
     const double t = step * kStep;
-    const Point start{t, step >= kLoadStep ? kLoadTorque : 0.0, ModesAt(kNlesoLoop, x.data()),
-                      ModesAt(kLesoLoop, x.data() + kLoopStates)};
+    const Controls u = ControlsAt(x);
+    const Point start{t, step >= kLoadStep ? kLoadTorque : 0.0, ModesAt(x.data(), u.nleso),
+                      ModesAt(x.data() + kLoopStates, u.leso)};
     if (step % kLogEvery == 0) {
       Outputs nleso, leso;
-      Derivatives(start, x, k1, &nleso, &leso);
+      Derivatives(start, x, u, k1, &nleso, &leso);
       log_times_.push_back(t);
       for (const double value : {kReference, nleso.y, leso.y, nleso.u, leso.u, nleso.v, leso.v,
                                  nleso.x3, leso.x3, nleso.xhat3, leso.xhat3}) {
         log_.push_back(value);
       }
     } else {
-      Derivatives(start, x, k1);
+      Derivatives(start, x, u, k1);
     }
     if (step == kSteps) break;
     Point middle = start, end = start;
     middle.time = t + kStep / 2;
     end.time = t + kStep;
     for (int i = 0; i < kStates; ++i) trial[i] = x[i] + kStep / 2 * k1[i];
-    Derivatives(middle, trial, k2);
+    Derivatives(middle, trial, ControlsAt(trial), k2);
     for (int i = 0; i < kStates; ++i) trial[i] = x[i] + kStep / 2 * k2[i];
-    Derivatives(middle, trial, k3);
+    Derivatives(middle, trial, ControlsAt(trial), k3);
     for (int i = 0; i < kStates; ++i) trial[i] = x[i] + kStep * k3[i];
-    Derivatives(end, trial, k4);
+    Derivatives(end, trial, ControlsAt(trial), k4);
+    // The stages added to x one by one, in the order Odeint's rk4 adds them (the engine's
+    // stepper): grouped as x + h/6 (k1 + 2 k2 + 2 k3 + k4), the roundings differ, and the SOND
+    // then comes to rest exactly on the reference, where tanh returns at once, instead of
+    // 3e-14 below it, where the engine's does not: a saving the engine would only get by chance.
     for (int i = 0; i < kStates; ++i) {
-      x[i] += kStep / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+      x[i] = x[i] + kStep / 6 * k1[i] + kStep / 3 * k2[i] + kStep / 3 * k3[i] + kStep / 6 * k4[i];
     }
   }
   return {x[kItae], x[kLoopStates + kItae], x[kIsu], x[kLoopStates + kIsu], kSteps};
