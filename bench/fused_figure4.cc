@@ -147,8 +147,7 @@ Controls ControlsAt(const State& x) {
 
 void Derivatives(const Point& p, const State& x, const Controls& u, State& dx,
                  Outputs* nleso = nullptr, Outputs* leso = nullptr) {
-  LoopDerivatives(kNlesoLoop, p.time, x.data(), u.nleso, p.nleso, p.load_torque, dx.data(),
-                  nleso);
+  LoopDerivatives(kNlesoLoop, p.time, x.data(), u.nleso, p.nleso, p.load_torque, dx.data(), nleso);
   LoopDerivatives(kLesoLoop, p.time, x.data() + kLoopStates, u.leso, p.leso, p.load_torque,
                   dx.data() + kLoopStates, leso);
 }
