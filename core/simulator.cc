@@ -206,6 +206,7 @@ void Simulator::Start() {
   CheckFinite();
   Record(time_);
   next_output_ = 1;
+  next_output_time_ = output_grid_.At(next_output_);
   rejected_before_ = stepper_->rejected_steps();
   profiled_rejections_ = rejected_before_;
   if (profile_) *profile_ = {};
@@ -331,26 +332,30 @@ bool Simulator::SettleModes(double time, bool initial) {
 void Simulator::UpdateModes(double time, bool after_reset) {
   if (!functions_current_) EvaluateFunctions(crossing_functions_.data());
   functions_current_ = false;
-  std::vector<double>& modes = run_.modes();
   const bool by_parts = scope_ == &model_.whole() && !model_.parts().empty();
   std::fill(part_stale_.begin(), part_stale_.end(), 0);
   std::fill(part_probed_.begin(), part_probed_.end(), 0);
   bool at_zero = false;
   bool changed = false;
   bool whole_stale = after_reset;
+  // Through plain pointers: a part marked stale is a char written, which may alias any vector's
+  // insides and would have them all read again at every function.
+  double* const modes = run_.modes().data();
+  const double* const functions = crossing_functions_.data();
+  const char* const sliding = sliding_.data();
   for (int i : scope_->functions) {
-    const double mode = sliding_[i] ? 0.0 : Sgn(crossing_functions_[i]);
-    if (mode != modes[i] && by_parts) {
-      const int part = model_.part_of_function(i);
-      if (part < 0) {
-        whole_stale = true;
-      } else {
-        part_stale_[part] = 1;
-      }
-    }
-    changed = changed || mode != modes[i];
+    const double mode = sliding[i] ? 0.0 : Sgn(functions[i]);
+    at_zero = at_zero || (!sliding[i] && functions[i] == 0);
+    if (mode == modes[i]) continue;
+    changed = true;
     modes[i] = mode;
-    at_zero = at_zero || (!sliding_[i] && crossing_functions_[i] == 0);
+    if (!by_parts) continue;
+    const int part = model_.part_of_function(i);
+    if (part < 0) {
+      whole_stale = true;
+    } else {
+      part_stale_[part] = 1;
+    }
   }
   // New modes at the point last evaluated: its cached outputs were computed with the old ones,
   // and a probe starts from it.
@@ -477,8 +482,10 @@ bool Simulator::ResetStates(double time) {
 bool Simulator::Crossed(int i) const {
   if (sliding_[i]) return false;
   const double mode = run_.modes()[i];
-  const double side = Sgn(crossing_functions_[i]);
-  return mode == 0 ? side != 0 : side == -mode;
+  const double function = crossing_functions_[i];
+  // Sgn(function) against the mode, without making the sign: NaN has no side.
+  if (mode == 0) return function > 0 || function < 0;
+  return mode > 0 ? function < 0 : function > 0;
 }
 
 bool Simulator::AnyCrossed() const {
@@ -583,7 +590,7 @@ bool Simulator::HeadsBack(int i, double time) {
 // model's steps).
 bool Simulator::CrossedPartsMayStepAlone(double to) const {
   if (model_.parts().empty() || profile_ || !stepper_->steps_on_grid() ||
-      config_.output_step <= 0 || output_grid_.At(next_output_) < to - config_.event_tolerance) {
+      config_.output_step <= 0 || next_output_time_ < to - config_.event_tolerance) {
     return false;
   }
   for (int i : model_.whole().functions) {
@@ -656,16 +663,21 @@ void Simulator::StepCrossedPartsPast(double from, double to) {
   MarkEvaluated(to);
 }
 
+void Simulator::AdvanceOutputGrid() {
+  ++next_output_;
+  next_output_time_ = output_grid_.At(next_output_);
+}
+
 // Output-grid points strictly inside the step that ends at `time`, from the interpolant.
 void Simulator::RecordGridPointsBefore(double time) {
   if (config_.output_step <= 0) return;
   for (;;) {
-    const double grid = output_grid_.At(next_output_);
+    const double grid = next_output_time_;
     if (grid >= time - config_.event_tolerance) return;
     stepper_->StateAt(grid, scratch_);
     Evaluate(grid, scratch_);
     Record(grid);
-    ++next_output_;
+    AdvanceOutputGrid();
   }
 }
 
@@ -791,12 +803,11 @@ RunStats Simulator::Run() {
           {time_, time_ - from, static_cast<int>(rejected - profiled_rejections_), limiting_state});
       profiled_rejections_ = rejected;
     }
-    const double grid = output_grid_.At(next_output_);
     if (config_.output_step <= 0) {
       Record(time_);
-    } else if (std::abs(grid - time_) <= config_.event_tolerance) {
+    } else if (std::abs(next_output_time_ - time_) <= config_.event_tolerance) {
       Record(time_);
-      ++next_output_;
+      AdvanceOutputGrid();
     }
     // Also every kProgressSteps steps, so that a run crawling through tiny steps still reaches
     // the callback (where a timeout or an interrupt stops it).

@@ -100,6 +100,7 @@ class Simulator {
   bool HeadsBack(int function, double time);
   bool CrossedPartsMayStepAlone(double to) const;
   void StepCrossedPartsPast(double from, double to);
+  void AdvanceOutputGrid();
   void RecordGridPointsBefore(double time);
   void Record(double time);
   void CheckFinite();
@@ -154,7 +155,8 @@ class Simulator {
   std::vector<double> step_end_;
   double time_ = 0;
   TimeGrid output_grid_;  // the log's rows when config.output_step > 0
-  long next_output_ = 0;  // index of the next output-grid point
+  long next_output_ = 0;         // index of the next output-grid point
+  double next_output_time_ = 0;  // its time
   std::function<void(double)> progress_;
   RunStats stats_;
   long rejected_before_ = 0;   // the stepper's count when this run started

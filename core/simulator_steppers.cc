@@ -100,8 +100,9 @@ class FixedStepper final : public SubSteppingStepper<PlainStepper> {
     this->BeginStep();
     // The next grid point; a sliver left by an event just before a grid point joins the step.
     std::int64_t next = grid_.IndexAtOrBefore(this->t0_) + 1;
-    if (grid_.At(next) - this->t0_ < 1e-6 * grid_.step()) ++next;
-    const double end = std::min(grid_.At(next), limit);
+    double next_time = grid_.At(next);
+    if (next_time - this->t0_ < 1e-6 * grid_.step()) next_time = grid_.At(++next);
+    const double end = std::min(next_time, limit);
     this->plain_.do_step(this->system_, this->x0_, this->t0_, this->x1_, end - this->t0_);
     this->t1_ = end;
     return end;

@@ -75,10 +75,11 @@ TimeGrid::TimeGrid(double start, double step) : start_(start), step_(step) {
   scaled_start_ = *scaled_start;
   scaled_step_ = *scaled_step;
   scale_ = std::pow(10.0, places);
+  exact_indices_ = kExactIntegers / std::max<std::int64_t>(scaled_step_, 1);
 }
 
 double TimeGrid::At(std::int64_t k) const {
-  if (scale_ > 0 && std::abs(k) < kExactIntegers / std::max<std::int64_t>(scaled_step_, 1)) {
+  if (scale_ > 0 && std::abs(k) < exact_indices_) {
     const std::int64_t scaled = scaled_start_ + k * scaled_step_;
     if (std::abs(scaled) < kExactIntegers) return static_cast<double>(scaled) / scale_;
   }

@@ -32,6 +32,7 @@ class TimeGrid {
   std::int64_t scaled_start_ = 0;
   std::int64_t scaled_step_ = 0;
   double scale_ = 0;
+  std::int64_t exact_indices_ = 0;  // |k| below this keeps k * scaled_step_ an exact integer
 };
 
 // The shortest step that still moves time at the run's times: 1000 units in the last place of

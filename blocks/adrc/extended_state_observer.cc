@@ -41,7 +41,7 @@ void ExtendedStateObserver::CalcOutput(int, const Context& context, VectorRef ou
 void ExtendedStateObserver::CalcDerivatives(const Context& context, VectorRef derivatives) const {
   const auto xhat = context.continuous_state();
   Injection(context.input_value(measurement_) - xhat[0], derivatives);
-  derivatives.head(order_) += xhat.tail(order_);
+  for (int i = 0; i < order_; ++i) derivatives[i] += xhat[i + 1];
   derivatives[order_ - 1] += b0_ * context.input_value(control_);
 }
 
