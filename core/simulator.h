@@ -154,7 +154,7 @@ class Simulator {
   std::vector<char> part_stale_;
   std::vector<double> step_end_;
   double time_ = 0;
-  TimeGrid output_grid_;  // the log's rows when config.output_step > 0
+  TimeGrid output_grid_;         // the log's rows when config.output_step > 0
   long next_output_ = 0;         // index of the next output-grid point
   double next_output_time_ = 0;  // its time
   std::function<void(double)> progress_;
