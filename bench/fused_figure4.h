@@ -10,7 +10,9 @@
 // diagram is evidence for both. Like the blocks, it holds each discontinuous choice over a step
 // (the friction sign sgn(w) and the limiter's branch, taken at the step's start) so that RK4
 // integrates a smooth right-hand side within a step; unlike the engine it does not cut a step at
-// the point where the choice changes.
+// the point where the choice changes. It computes each loop's control once per evaluation and
+// adds the stages as Odeint's rk4 does, so that it makes the engine's calls to libm, with the
+// engine's arguments, and the ratio measures the engine rather than libm.
 
 #include <array>
 #include <vector>

@@ -89,4 +89,5 @@ for b in json.load(open(sys.argv[1]))["benchmarks"]:
     print(f"chain of {leaves}: peak heap {b['peak_per_leaf']:.0f} B per leaf from load to run end, "
           f"{b['held_per_leaf']:.0f} B per leaf held by the model and its simulator")
 PY
-"$build/bench/blocksim_bench_render" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+"$build/bench/blocksim_bench_render" --benchmark_repetitions=5 \
+  --benchmark_enable_random_interleaving=true --benchmark_report_aggregates_only=true
