@@ -25,6 +25,7 @@
 #include "core/base/numbers.h"
 #include "core/loader/study_parser.h"
 #include "core/study/study_runs.h"
+#include "renderer/gl_preload.h"
 #include "renderer/render.h"
 
 namespace blocksim {
@@ -135,6 +136,11 @@ RunStatus RunFile(const std::string& file, const RunOptions& options, const Bloc
     CreateOutputDirectory(dir);
     const FolderLock lock(dir);
     prepared.simulator().EnableStepProfile(options.step_profile);
+    // A run that will draw opens the graphics library beside its simulation, not after it.
+    std::optional<renderer::GlPreload> graphics;
+    if (!options.no_figures && (!prepared.loaded().figures.empty() || options.step_profile)) {
+      graphics.emplace();
+    }
     const RunOutcome outcome = WriteOutputs(
         prepared,
         Simulate(prepared.simulator(), file, name, options.progress && !options.quiet, watch, err),

@@ -1,9 +1,12 @@
 // Start-up: the wall time of whole blocksim processes for commands that draw nothing, against
-// a process that does nothing (/bin/true) started the same way, and a run that draws a figure.
+// a process that does nothing (/bin/true) started the same way, a run that draws a figure, and
+// the paper's Figure 4 run with its figure.
 // run_benchmarks.sh prints each as a ratio to /bin/true and its median minus /bin/true's.
 //
 // BLOCKSIM_STARTUP_EXE, when set, names the executable to measure instead of this build's (to
-// compare two builds on the same loaded machine).
+// compare two builds on the same loaded machine). BLOCKSIM_STARTUP_BASELINE_EXE, when set, names
+// another build whose Figure 4 run is measured beside this build's, interleaved with it in the
+// same run (BM_StartRunFigure4Baseline).
 
 #include <benchmark/benchmark.h>
 #include <fcntl.h>
@@ -87,6 +90,24 @@ void BM_StartRunWithAFigureUncached(benchmark::State& state) {
   Measure(state, kRunWithAFigure, environment.data());
 }
 
+// The paper's Figure 4 run as `blocksim run` makes it: load, 1e5 rk4 steps of both loops, the
+// log and its 1600 x 1200 two-panel figure. The graphics library opens beside the simulation.
+std::vector<std::string> RunFigure4(const std::string& executable) {
+  return {executable, "run", kSource + "/diagrams/paper/fig4_disturbance.xml", "-q", "-o", kOutput};
+}
+void BM_StartRunFigure4(benchmark::State& state) { Measure(state, RunFigure4(Executable())); }
+
+const bool kBaselineRegistered = [] {
+  const char* baseline = std::getenv("BLOCKSIM_STARTUP_BASELINE_EXE");
+  if (baseline == nullptr || *baseline == '\0') return false;
+  benchmark::RegisterBenchmark(
+      "BM_StartRunFigure4Baseline",
+      [run = RunFigure4(baseline)](benchmark::State& state) { Measure(state, run); })
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
+  return true;
+}();
+
 BENCHMARK(BM_StartTrue)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StartVersion)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StartBlocks)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -94,6 +115,7 @@ BENCHMARK(BM_StartValidate)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StartRunWithoutFigures)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StartRunWithAFigure)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_StartRunWithAFigureUncached)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_StartRunFigure4)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 

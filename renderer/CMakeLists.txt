@@ -9,6 +9,7 @@ blocksim_library(NAME renderer
     geometry.cc
     gl_canvas.cc
     gl_library.cc
+    gl_preload.cc
     image.cc
     inset_layout.cc
     layout.cc

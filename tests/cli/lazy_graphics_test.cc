@@ -5,24 +5,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "renderer/gl_library.h"
 #include "tests/cli/cli_fixture.h"
+#include "tests/support/mapped_libraries.h"
 
 namespace blocksim {
 namespace {
 
-// Whether the OSMesa library is mapped into this process.
-bool MesaMapped() {
-  std::ifstream maps("/proc/self/maps");
-  std::string line;
-  while (std::getline(maps, line)) {
-    if (line.find("libOSMesa") != std::string::npos) return true;
-  }
-  return false;
-}
+bool MesaMapped() { return test_support::LibraryMapped("libOSMesa"); }
 
 TEST(LazyGraphics, OnlyTheFirstFigureLoadsMesa) {
   test_support::ScratchDir dir;
@@ -38,6 +30,12 @@ TEST(LazyGraphics, OnlyTheFirstFigureLoadsMesa) {
   EXPECT_TRUE(std::filesystem::exists(out + "/ramp_integral/signals.csv"));
   EXPECT_TRUE(std::filesystem::exists(out + "/ramp_integral/metrics.json"));
   EXPECT_FALSE(std::filesystem::exists(figure));
+  EXPECT_FALSE(renderer::GlLibraryLoaded());
+  EXPECT_FALSE(MesaMapped());
+  // Nor does a run of a diagram without figures: only a run that will draw opens the library
+  // beside its simulation (renderer/gl_preload.h).
+  const CliResult plain_run = Cli({"run", DataFile("first_order.xml"), "-o", out});
+  EXPECT_EQ(plain_run.code, 0) << plain_run.err;
   EXPECT_FALSE(renderer::GlLibraryLoaded());
   EXPECT_FALSE(MesaMapped());
 

@@ -11,3 +11,8 @@ blocksim_test(NAME renderer_tests
     text_test.cc
     ticks_test.cc
   DEPS blocksim_test_support blocksim::renderer PNG::PNG)
+
+# Whether the graphics library is open is a property of the process, so this test has a binary
+# of its own.
+blocksim_test(NAME gl_preload_tests SOURCES gl_preload_test.cc
+  DEPS blocksim_test_support blocksim::renderer)

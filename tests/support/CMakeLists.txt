@@ -2,6 +2,7 @@
 # error check and schema validation.
 add_library(blocksim_test_support STATIC
   error_expectations.cc
+  mapped_libraries.cc
   scratch_dir.cc
   source_tree.cc
   xml_schema.cc)
