@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstring>
 
 #include "core/base/errors.h"
 #include "renderer/gl_library.h"
@@ -212,13 +211,15 @@ void GlCanvas::DrawText(const TextItem& text, const Color& color) {
 
 Image GlCanvas::Finish() {
   gl_.glFinish();
-  Image image{width_, height_, std::vector<std::uint8_t>(buffer_.size())};
+  // The buffer becomes the image, its rows flipped in place: a figure's pixels are megabytes, and
+  // fresh memory costs a page fault per 4 kB the first time it is touched.
   const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
-  for (int row = 0; row < height_; ++row) {
-    std::memcpy(&image.rgba[row * row_bytes], &buffer_[(height_ - 1 - row) * row_bytes], row_bytes);
+  for (int top = 0, bottom = height_ - 1; top < bottom; ++top, --bottom) {
+    std::swap_ranges(buffer_.begin() + top * row_bytes, buffer_.begin() + (top + 1) * row_bytes,
+                     buffer_.begin() + bottom * row_bytes);
   }
-  for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
-  return image;
+  for (std::size_t i = 3; i < buffer_.size(); i += 4) buffer_[i] = 255;
+  return Image{width_, height_, std::move(buffer_)};
 }
 
 }  // namespace blocksim::renderer

@@ -37,7 +37,8 @@ class GlCanvas final : public Canvas {
   void DrawPath(const std::vector<Polyline>& lines, const LineStyle& style) override;
   void DrawText(const TextItem& text, const Color& color) override;
 
-  // Waits for GL to finish and returns the pixels, top row first (OSMesa's rows run bottom up).
+  // Waits for GL to finish and hands over the pixels, top row first (OSMesa's rows run bottom
+  // up): the canvas's last call, after which it draws nothing.
   Image Finish();
 
  private:

@@ -9,11 +9,13 @@
 
 namespace blocksim::renderer {
 
-void WritePng(const Image& image, const std::string& path) {
-  std::vector<std::uint8_t> rgb;
-  rgb.reserve(static_cast<std::size_t>(image.width) * image.height * 3);
-  for (std::size_t i = 0; i < image.rgba.size(); i += 4) {
-    rgb.insert(rgb.end(), image.rgba.begin() + i, image.rgba.begin() + i + 3);
+void WritePng(Image image, const std::string& path) {
+  // Each pixel's red, green and blue move forward to 3 i: never over a byte not yet read.
+  std::vector<std::uint8_t>& rgb = image.rgba;
+  const std::size_t pixels = rgb.size() / 4;
+  for (std::size_t i = 0; i < pixels; ++i) {
+    for (std::size_t channel = 0; channel < 3; ++channel)
+      rgb[3 * i + channel] = rgb[4 * i + channel];
   }
   png_image png{};
   png.version = PNG_IMAGE_VERSION;

@@ -20,7 +20,9 @@ struct Image {
   }
 };
 
-// Writes an 8-bit RGB PNG with libpng (the image is opaque). Throws Error naming the path.
-void WritePng(const Image& image, const std::string& path);
+// Writes an 8-bit RGB PNG with libpng (the image is opaque). Throws Error naming the path. The
+// image is taken by value and turned into RGB rows in place, so that an image moved in (a figure
+// just rendered) is written without a copy.
+void WritePng(Image image, const std::string& path);
 
 }  // namespace blocksim::renderer

@@ -191,6 +191,16 @@ TEST_F(RenderTest, SameFigureSameBytes) {
   EXPECT_EQ(std::distance(fs::directory_iterator(scratch_.path()), fs::directory_iterator{}), 2);
 }
 
+// WritePng turns its own copy of the image into RGB rows: the caller's image stays RGBA, and the
+// file holds its pixels.
+TEST_F(RenderTest, WritePngLeavesTheCallersImage) {
+  const Image image = RenderImage(UnitSquare({{.x = {0, 0.5, 1}, .y = {1, 0, 1}}}));
+  const std::vector<std::uint8_t> before = image.rgba;
+  WritePng(image, Path("copy.png"));
+  EXPECT_EQ(image.rgba, before);
+  EXPECT_EQ(testing::ReadPng(Path("copy.png")).rgba, before);
+}
+
 TEST_F(RenderTest, UnwritablePathIsAnError) {
   const Figure figure = UnitSquare({{.x = {0, 1}, .y = {0, 1}}});
   EXPECT_THROW(RenderPng(figure, Path("no/such/dir/x.png")), Error);
