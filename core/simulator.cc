@@ -313,9 +313,11 @@ bool Simulator::SettleModes(double time, bool initial) {
     if (reset_) UpdateModes(time, true);
   }
   bool modes_changed = false;
+  const double* const previous = run_.previous_modes().data();
+  char* const switched = switched_.data();
   for (int i : scope_->functions) {
-    switched_[i] = modes[i] != run_.previous_modes()[i];
-    modes_changed = modes_changed || switched_[i];
+    switched[i] = modes[i] != previous[i];
+    modes_changed = modes_changed || switched[i];
   }
   return modes_changed || reset_;
 }
@@ -479,7 +481,7 @@ bool Simulator::ResetStates(double time) {
 // With the functions evaluated at a point of the current step: has function i left the side of
 // its held mode? A function held at mode 0 off a slide was exactly at zero and heading nowhere:
 // any side it reaches is a crossing.
-bool Simulator::Crossed(int i) const {
+inline bool Simulator::Crossed(int i) const {
   if (sliding_[i]) return false;
   const double mode = run_.modes()[i];
   const double function = crossing_functions_[i];

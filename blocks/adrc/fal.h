@@ -9,11 +9,19 @@
 // needs no zero crossing: the only non-smooth point, e = 0, is a kink or an infinite slope, not
 // a jump.
 
+#include <cmath>
+
+#include "core/sgn.h"
+
 namespace blocksim {
 
 // |e|^alpha sgn(e), with the value 0 at e = 0 for every alpha (sgn(0) = 0, as in the paper,
-// where pow alone would give 0^0 = 1 or 0 * inf).
-double SignedPower(double e, double alpha);
+// where pow alone would give 0^0 = 1 or 0 * inf). Inline: the observers and the feedback laws
+// call it a few times in every evaluation.
+inline double SignedPower(double e, double alpha) {
+  if (e == 0) return 0;
+  return Sgn(e) * std::pow(std::abs(e), alpha);
+}
 
 // Han's fal. delta = 0 (or less) leaves no linear part: fal = SignedPower(e, alpha), so the
 // division 0 / 0^(1 - alpha) never happens.
