@@ -89,9 +89,15 @@ GlCanvas::GlCanvas(int width, int height, const Font& font, const Color& backgro
 }
 
 GlCanvas::~GlCanvas() {
+  Release();
+  gl_.OSMesaDestroyContext(context_);
+}
+
+void GlCanvas::Release() {
+  if (released_) return;
   gl_.glDeleteTextures(1, &texture_);
   gl_.OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);
-  gl_.OSMesaDestroyContext(context_);
+  released_ = true;
 }
 
 void GlCanvas::SetClip(const std::optional<Rect>& rect) {
@@ -211,8 +217,10 @@ void GlCanvas::DrawText(const TextItem& text, const Color& color) {
 
 Image GlCanvas::Finish() {
   gl_.glFinish();
-  // The buffer becomes the image, its rows flipped in place: a figure's pixels are megabytes, and
-  // fresh memory costs a page fault per 4 kB the first time it is touched.
+  // Unbound, the context writes into the buffer no more; then the buffer becomes the image, its
+  // rows flipped in place: a figure's pixels are megabytes, and fresh memory costs a page fault
+  // per 4 kB the first time it is touched.
+  Release();
   const std::size_t row_bytes = static_cast<std::size_t>(width_) * 4;
   for (int top = 0, bottom = height_ - 1; top < bottom; ++top, --bottom) {
     std::swap_ranges(buffer_.begin() + top * row_bytes, buffer_.begin() + (top + 1) * row_bytes,

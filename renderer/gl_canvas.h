@@ -43,6 +43,8 @@ class GlCanvas final : public Canvas {
 
  private:
   void FillQuad(const Rect& rect);
+  // Deletes the texture and unbinds the context, once: at Finish or at destruction.
+  void Release();
 
   const GlLibrary& gl_;
   osmesa_context* context_ = nullptr;
@@ -51,6 +53,7 @@ class GlCanvas final : public Canvas {
   const Font& font_;
   std::vector<std::uint8_t> buffer_;
   unsigned texture_ = 0;
+  bool released_ = false;
 };
 
 }  // namespace blocksim::renderer

@@ -10,12 +10,14 @@
 namespace blocksim::renderer {
 
 void WritePng(Image image, const std::string& path) {
-  // Each pixel's red, green and blue move forward to 3 i: never over a byte not yet read.
+  // Each pixel's red, green and blue move from bytes 4 i.. down to 3 i..: never onto a byte not
+  // read yet.
   std::vector<std::uint8_t>& rgb = image.rgba;
   const std::size_t pixels = rgb.size() / 4;
   for (std::size_t i = 0; i < pixels; ++i) {
-    for (std::size_t channel = 0; channel < 3; ++channel)
+    for (std::size_t channel = 0; channel < 3; ++channel) {
       rgb[3 * i + channel] = rgb[4 * i + channel];
+    }
   }
   png_image png{};
   png.version = PNG_IMAGE_VERSION;
