@@ -5,8 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <vector>
-
 #include "renderer/gl_library.h"
 #include "renderer/render.h"
 #include "renderer/theme.h"
