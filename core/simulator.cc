@@ -303,6 +303,12 @@ bool Simulator::SettleAt(double time, bool initial) {
 bool Simulator::SettleModes(double time, bool initial) {
   reset_ = false;
   if (model_.num_zero_crossings() == 0) return false;
+  if (functions_current_ && modes_hold_) {
+    // What UpdateModes would find: every mode as it was, so nothing switched and nothing resets.
+    functions_current_ = false;
+    for (int i : scope_->functions) switched_[i] = 0;
+    return false;
+  }
   std::vector<double>& modes = run_.modes();
   run_.previous_modes() = modes;
   UpdateModes(time, false);
@@ -494,6 +500,21 @@ bool Simulator::AnyCrossed() const {
   for (int i : scope_->functions) {
     if (Crossed(i)) return true;
   }
+  return false;
+}
+
+// AnyCrossed() at a step's end, which also tells (modes_hold_) whether every function is
+// strictly on the side of its mode and none slides: then the settling there keeps every mode. A
+// function held at mode 0, at an exact zero or NaN would take a new mode or be probed.
+bool Simulator::CrossedAtStepEnd() {
+  modes_hold_ = false;
+  bool hold = true;
+  const double* const modes = run_.modes().data();
+  for (int i : scope_->functions) {
+    if (Crossed(i)) return true;
+    hold = hold && !sliding_[i] && modes[i] * crossing_functions_[i] > 0;
+  }
+  modes_hold_ = hold;
   return false;
 }
 
@@ -777,7 +798,7 @@ RunStats Simulator::Run() {
       Evaluate(to, stepper_->state());
       EvaluateFunctions(crossing_functions_.data());
       // Uncrossed, the functions are those the settling at `to` would compute again.
-      functions_current_ = !AnyCrossed();
+      functions_current_ = !CrossedAtStepEnd();
       if (!functions_current_) {
         restart = true;
         if (CrossedPartsMayStepAlone(to)) {

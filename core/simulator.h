@@ -94,6 +94,7 @@ class Simulator {
   bool ResetStates(double time);
   bool Crossed(int function) const;
   bool AnyCrossed() const;
+  bool CrossedAtStepEnd();
   bool CrossedAt(double time, bool interpolated);
   void Bisect(double& before, double& after, bool interpolated);
   double LocateCrossing(double from, double to);
@@ -134,6 +135,9 @@ class Simulator {
   // crossing_functions_ are the whole model's at the point the outputs were last evaluated, with
   // the current modes: the settling after an uncrossed step need not compute them again.
   bool functions_current_ = false;
+  // While functions_current_: each function is strictly on its mode's side and none slides, so
+  // the settling has no mode to change and no zero to probe (CrossedAtStepEnd).
+  bool modes_hold_ = false;
   std::vector<char> sliding_;    // per function: neither side holds; mode 0 until a step ends uncut
   std::vector<char> switched_;   // per function: its mode changed at time_
   std::vector<char> may_slide_;  // per function: not a function of a block with a reset map
