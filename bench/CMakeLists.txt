@@ -1,6 +1,6 @@
 # Benchmarks (Google Benchmark). Each executable measures one area.
 add_executable(blocksim_bench_render render_bench.cc)
-target_link_libraries(blocksim_bench_render PRIVATE blocksim::renderer benchmark::benchmark)
+target_link_libraries(blocksim_bench_render PRIVATE blocksim::renderer PNG::PNG benchmark::benchmark)
 blocksim_warnings(blocksim_bench_render)
 
 add_executable(blocksim_bench_simulation simulation_bench.cc fused_figure4.cc)

@@ -20,9 +20,8 @@ struct Image {
   }
 };
 
-// Writes an 8-bit RGB PNG with libpng (the image is opaque). Throws Error naming the path. The
-// image is taken by value and turned into RGB rows in place, so that an image moved in (a figure
-// just rendered) is written without a copy.
-void WritePng(Image image, const std::string& path);
+// Writes an 8-bit RGB PNG with libpng (the image is opaque: alpha is dropped). Equal images give
+// equal files (no time stamp). Throws Error naming the path and the system's reason.
+void WritePng(const Image& image, const std::string& path);
 
 }  // namespace blocksim::renderer

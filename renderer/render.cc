@@ -1,7 +1,6 @@
 #include "renderer/render.h"
 
 #include <cstdlib>
-#include <utility>
 
 #include "core/base/atomic_file.h"
 #include "renderer/font.h"
@@ -26,9 +25,8 @@ Image RenderImage(const Figure& figure, const RenderOptions& options) {
 }
 
 void RenderPng(const Figure& figure, const std::string& path, const RenderOptions& options) {
-  Image image = RenderImage(figure, options);
-  WriteFileAtomicallyVia(
-      path, [&](const std::string& temp_path) { WritePng(std::move(image), temp_path); });
+  const Image image = RenderImage(figure, options);
+  WriteFileAtomicallyVia(path, [&](const std::string& temp_path) { WritePng(image, temp_path); });
 }
 
 }  // namespace blocksim::renderer

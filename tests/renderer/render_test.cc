@@ -191,14 +191,23 @@ TEST_F(RenderTest, SameFigureSameBytes) {
   EXPECT_EQ(std::distance(fs::directory_iterator(scratch_.path()), fs::directory_iterator{}), 2);
 }
 
-// WritePng turns its own copy of the image into RGB rows: the caller's image stays RGBA, and the
-// file holds its pixels.
-TEST_F(RenderTest, WritePngLeavesTheCallersImage) {
+// The PNG's rows are the image's RGB, its alpha dropped: the file holds the pixels exactly.
+TEST_F(RenderTest, WritePngKeepsEveryPixel) {
   const Image image = RenderImage(UnitSquare({{.x = {0, 0.5, 1}, .y = {1, 0, 1}}}));
-  const std::vector<std::uint8_t> before = image.rgba;
   WritePng(image, Path("copy.png"));
-  EXPECT_EQ(image.rgba, before);
-  EXPECT_EQ(testing::ReadPng(Path("copy.png")).rgba, before);
+  EXPECT_EQ(testing::ReadPng(Path("copy.png")).rgba, image.rgba);
+}
+
+// A device that takes no byte fails the write: the error names the file and the system's reason.
+TEST_F(RenderTest, FullDeviceIsAnErrorWithTheReason) {
+  const Image image = RenderImage(UnitSquare({{.x = {0, 1}, .y = {0, 1}}}));
+  try {
+    WritePng(image, "/dev/full");
+    FAIL() << "no error";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.origin().where, "/dev/full");
+    EXPECT_EQ(error.message(), "cannot write PNG: Write Error: No space left on device");
+  }
 }
 
 TEST_F(RenderTest, UnwritablePathIsAnError) {
