@@ -66,9 +66,10 @@ RunOutcome Simulate(Simulator& simulator, const std::string& file, const std::st
 // signals.csv, then the figures (only of a run that finished, and not with --no-figures: a figure
 // drawn from part of a run would look like the whole), then metrics.json, which says how far all of
 // that got. A file that cannot be written makes the run an error; the files this run did not write
-// are then stale.
+// are then stale. The figures wait for `graphics`, if any, to have made the graphics ready.
 RunOutcome WriteOutputs(const PreparedDiagram& prepared, RunOutcome outcome,
-                        const RunOptions& options, const fs::path& dir) {
+                        const RunOptions& options, const fs::path& dir,
+                        renderer::GlPreload* graphics) {
   const Simulator& simulator = prepared.simulator();
   const auto write = [&](const std::string& file, const std::function<void(const fs::path&)>& how) {
     try {
@@ -86,6 +87,7 @@ RunOutcome WriteOutputs(const PreparedDiagram& prepared, RunOutcome outcome,
       simulator.log().WriteCsv(path.string());
     }
   });
+  if (graphics) graphics->Wait();
   for (const FigureSpec& spec : prepared.loaded().figures) {
     if (outcome.status != RunStatus::kOk || options.no_figures) break;
     write(spec.file, [&](const fs::path& path) {
@@ -136,15 +138,19 @@ RunStatus RunFile(const std::string& file, const RunOptions& options, const Bloc
     CreateOutputDirectory(dir);
     const FolderLock lock(dir);
     prepared.simulator().EnableStepProfile(options.step_profile);
-    // A run that will draw opens the graphics library beside its simulation, not after it.
+    // A run that will draw makes the graphics ready beside its simulation, not after it, for a
+    // first figure of the size it will have.
     std::optional<renderer::GlPreload> graphics;
-    if (!options.no_figures && (!prepared.loaded().figures.empty() || options.step_profile)) {
-      graphics.emplace();
+    if (!options.no_figures && !prepared.loaded().figures.empty()) {
+      const FigureSpec& first = prepared.loaded().figures.front();
+      graphics.emplace(first.width, first.height);
+    } else if (!options.no_figures && options.step_profile) {
+      graphics.emplace(kStepProfileFigureWidth, kStepProfileFigureHeight);
     }
-    const RunOutcome outcome = WriteOutputs(
-        prepared,
-        Simulate(prepared.simulator(), file, name, options.progress && !options.quiet, watch, err),
-        options, dir);
+    RunOutcome simulated =
+        Simulate(prepared.simulator(), file, name, options.progress && !options.quiet, watch, err);
+    const RunOutcome outcome =
+        WriteOutputs(prepared, std::move(simulated), options, dir, graphics ? &*graphics : nullptr);
     if (outcome.status != RunStatus::kOk) {
       err << outcome.error << '\n';
       return outcome.status;

@@ -121,7 +121,9 @@ Json StepProfileJson(const StepProfile& profile, const CompiledModel& model,
 }
 
 renderer::Figure StepProfileFigure(const StepProfile& profile, const std::string& diagram) {
-  renderer::Figure figure{.width = 1600, .height = 800, .title = diagram + ": step profile"};
+  renderer::Figure figure{.width = kStepProfileFigureWidth,
+                          .height = kStepProfileFigureHeight,
+                          .title = diagram + ": step profile"};
   renderer::Axes& axes = figure.axes.emplace_back();
   axes.x_label = "time [s]";
   axes.y_label = "log10 step size [s]";

@@ -24,6 +24,9 @@ namespace blocksim {
 
 inline constexpr int kStepProfileBins = 50;
 inline constexpr const char* kStepProfileFigure = "step_profile.png";
+// Its size in pixels.
+inline constexpr int kStepProfileFigureWidth = 1600;
+inline constexpr int kStepProfileFigureHeight = 800;
 
 nlohmann::ordered_json StepProfileJson(const StepProfile& profile, const CompiledModel& model,
                                        const SimulatorConfig& config);

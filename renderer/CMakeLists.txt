@@ -8,6 +8,7 @@ blocksim_library(NAME renderer
     font.cc
     geometry.cc
     gl_canvas.cc
+    gl_context_pool.cc
     gl_library.cc
     gl_preload.cc
     image.cc

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/base/errors.h"
+#include "renderer/gl_context_pool.h"
 #include "renderer/gl_library.h"
 #include "renderer/stroke.h"
 
@@ -57,14 +58,17 @@ std::vector<std::uint8_t> RotateCounterClockwise(const TextBitmap& bitmap) {
 
 GlCanvas::GlCanvas(int width, int height, const Font& font, const Color& background)
     : gl_(Gl()), width_(width), height_(height), font_(font) {
-  context_ = gl_.OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, nullptr);
+  context_ = TakeGlContext(gl_);
   if (context_ == nullptr) throw Error({}, "renderer: OSMesa cannot create a GL context");
   buffer_.assign(static_cast<std::size_t>(width) * height * 4, 0);
   if (!gl_.OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-    gl_.OSMesaDestroyContext(context_);
+    KeepGlContext(context_);
     throw Error({}, "renderer: OSMesa cannot draw a " + std::to_string(width) + "x" +
                         std::to_string(height) + " image");
   }
+  // What an earlier canvas's draws may have left set in a kept context and the clear obeys.
+  gl_.glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  gl_.glDisable(GL_SCISSOR_TEST);
   gl_.glViewport(0, 0, width, height);
   gl_.glMatrixMode(GL_PROJECTION);
   gl_.glLoadIdentity();
@@ -90,7 +94,7 @@ GlCanvas::GlCanvas(int width, int height, const Font& font, const Color& backgro
 
 GlCanvas::~GlCanvas() {
   Release();
-  gl_.OSMesaDestroyContext(context_);
+  KeepGlContext(context_);
 }
 
 void GlCanvas::Release() {

@@ -13,7 +13,6 @@ namespace blocksim::renderer {
 #define BLOCKSIM_GL_FUNCTIONS(X) \
   X(OSMesaCreateContextExt)      \
   X(OSMesaMakeCurrent)           \
-  X(OSMesaDestroyContext)        \
   X(glBindTexture)               \
   X(glBlendEquation)             \
   X(glBlendFunc)                 \

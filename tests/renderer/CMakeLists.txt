@@ -4,6 +4,7 @@ blocksim_test(NAME renderer_tests
     decimate_test.cc
     figure_test.cc
     geometry_test.cc
+    gl_context_pool_test.cc
     layout_test.cc
     png_reader.cc
     render_test.cc

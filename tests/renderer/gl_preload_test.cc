@@ -1,10 +1,12 @@
-// A preload opens the graphics library on a thread of its own, and the first figure draws with
-// it. A binary of its own, since whether the library is open is a property of the whole process.
+// A preload opens the graphics library on a thread of its own and leaves a context that has drawn
+// a figure of the size given, which the first figure takes. A binary of its own, since whether
+// the library is open is a property of the whole process.
 
 #include "renderer/gl_preload.h"
 
 #include <gtest/gtest.h>
 
+#include "renderer/gl_context_pool.h"
 #include "renderer/gl_library.h"
 #include "renderer/render.h"
 #include "renderer/theme.h"
@@ -15,14 +17,19 @@ namespace {
 
 bool MesaMapped() { return test_support::LibraryMapped("libOSMesa"); }
 
-TEST(GlPreload, OpensTheLibraryForTheFirstFigure) {
+TEST(GlPreload, OpensTheLibraryAndKeepsAContextForTheFirstFigure) {
   ASSERT_FALSE(GlLibraryLoaded());
   ASSERT_FALSE(MesaMapped());
-  { const GlPreload preload; }  // its destruction waits for the opening
-  EXPECT_TRUE(GlLibraryLoaded());
-  EXPECT_TRUE(MesaMapped());
-  // The library stays open: a later preload has nothing to do.
-  { const GlPreload again; }
+  {
+    GlPreload preload(200, 150);
+    preload.Wait();
+    EXPECT_TRUE(GlLibraryLoaded());
+    EXPECT_TRUE(MesaMapped());
+    EXPECT_EQ(GlContextsMade(), 1);
+  }
+  // The library stays open and its context kept: a later preload has nothing to do.
+  { const GlPreload again(200, 150); }
+  EXPECT_EQ(GlContextsMade(), 1);
 
   Figure figure{.width = 200, .height = 150};
   figure.axes.push_back({.series = {{.x = {0, 1}, .y = {0, 1}}}});
@@ -34,6 +41,8 @@ TEST(GlPreload, OpensTheLibraryForTheFirstFigure) {
   EXPECT_EQ(image.rgba[0], background.r);
   EXPECT_EQ(image.rgba[1], background.g);
   EXPECT_EQ(image.rgba[2], background.b);
+  // Drawn on the preload's context.
+  EXPECT_EQ(GlContextsMade(), 1);
 }
 
 }  // namespace
