@@ -23,8 +23,8 @@ Figure Line() {
   return figure;
 }
 
-// Clipped panels, an inset, dashes, rotated text: draws that leave scissor, colour mask and blend
-// state set in their context.
+// Clipped panels, an inset, dashes, rotated text: a figure whose draws change much of their
+// context's state on the way.
 Figure Busy() {
   Figure figure{.width = 500, .height = 400, .rows = 1, .cols = 2, .title = "busy"};
   for (int col = 0; col < 2; ++col) {

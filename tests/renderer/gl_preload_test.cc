@@ -1,6 +1,6 @@
-// A preload opens the graphics library on a thread of its own and leaves a context that has drawn
-// a figure of the size given, which the first figure takes. A binary of its own, since whether
-// the library is open is a property of the whole process.
+// A preload opens the graphics library on a thread of its own and leaves a context kept that has
+// drawn on a canvas of the size given, which the first figure takes. A binary of its own, since
+// whether the library is open is a property of the whole process.
 
 #include "renderer/gl_preload.h"
 
