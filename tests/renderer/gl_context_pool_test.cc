@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <thread>
 #include <vector>
 
 #include "renderer/font.h"
@@ -83,6 +84,21 @@ TEST(GlContextPool, AContextGivenUpMidDrawingDrawsAsAFreshOne) {
   }
   const Image on_kept = RenderImage(line);
   EXPECT_EQ(on_kept.rgba, OnAFreshContext(line).rgba);
+}
+
+// Canvases on two threads at once each hold a context of their own, and draw what one thread
+// alone draws.
+TEST(GlContextPool, TwoThreadsDrawAtOnce) {
+  const Image line_alone = RenderImage(Line());
+  const Image busy_alone = RenderImage(Busy());
+  std::vector<Image> lines(4), busies(4);
+  std::thread other([&] {
+    for (Image& image : busies) image = RenderImage(Busy());
+  });
+  for (Image& image : lines) image = RenderImage(Line());
+  other.join();
+  for (const Image& image : lines) EXPECT_EQ(image.rgba, line_alone.rgba);
+  for (const Image& image : busies) EXPECT_EQ(image.rgba, busy_alone.rgba);
 }
 
 }  // namespace
