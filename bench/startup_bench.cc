@@ -91,7 +91,7 @@ void BM_StartRunWithAFigureUncached(benchmark::State& state) {
 }
 
 // The paper's Figure 4 run as `blocksim run` makes it: load, 1e5 rk4 steps of both loops, the
-// log and its 1600 x 1200 two-panel figure. The graphics library opens beside the simulation.
+// log and its 1600 x 1200 two-panel figure. The graphics are made ready beside the simulation.
 std::vector<std::string> RunFigure4(const std::string& executable) {
   return {executable, "run", kSource + "/diagrams/paper/fig4_disturbance.xml", "-q", "-o", kOutput};
 }

@@ -25,8 +25,10 @@ struct GlLibrary;
 
 class GlCanvas final : public Canvas {
  public:
-  // Makes a new OSMesa context current on this thread, loading Mesa if this is the process's
-  // first canvas (gl_library.h). Throws Error if Mesa cannot be loaded or cannot draw.
+  // Makes an OSMesa context current on this thread, a kept one or a new one
+  // (gl_context_pool.h), loading Mesa if this is the process's first canvas (gl_library.h); its
+  // destruction keeps the context for the next canvas. Throws Error if Mesa cannot be loaded or
+  // cannot draw.
   GlCanvas(int width, int height, const Font& font, const Color& background);
   ~GlCanvas() override;
   GlCanvas(const GlCanvas&) = delete;

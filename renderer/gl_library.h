@@ -2,7 +2,7 @@
 // OpenGL and OSMesa as a table of function pointers, from libOSMesa opened when the first figure
 // is drawn rather than linked into the program. Mesa brings LLVM with it: tens of megabytes and
 // most of a start-up that every command would otherwise pay, drawing or not (docs/performance.md
-// measures it). GlCanvas is the only user.
+// measures it). GlCanvas and its context pool (gl_context_pool.h) are the only users.
 
 #include <GL/osmesa.h>
 // GL/osmesa.h includes GL/gl.h, which declares the functions whose types the table takes.
